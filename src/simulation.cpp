@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 
@@ -25,6 +26,7 @@ Simulation::~Simulation() {
   if (step_log_) fclose(step_log_);
   if (gauge_csv_) fclose(gauge_csv_);
   if (runup_csv_) fclose(runup_csv_);
+  if (breaker_csv_) fclose(breaker_csv_);
 }
 
 PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_name) {
@@ -59,9 +61,14 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
     PetscOptionsBegin(comm, nullptr, "Probes (flume case)", nullptr);
     PetscCall(PetscOptionsRealArray("-gauge_x", "Comma-separated x positions of free-surface gauges [m], inside the flume", nullptr, xs, &n_gauges, &gauges_set));
     PetscCall(PetscOptionsReal("-probe_interval", "Simulated time between gauge and runup samples [s], > 0", nullptr, probe_interval_, &probe_interval_, nullptr));
+    PetscCall(PetscOptionsBool("-wall_reflection", "Put fluid particles that cross the flume's bed or paddle surface back on it [bool]", nullptr, wall_reflection_, &wall_reflection_, nullptr));
+    PetscCall(PetscOptionsReal("-breaker_cell", "Cell side of the breaker-detection grid [d0], 1 <= cell <= 10", nullptr, breaker_cell_, &breaker_cell_, nullptr));
+    PetscCall(PetscOptionsInt("-breaker_min_cells", "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr, breaker_min_cells_, &breaker_min_cells_, nullptr));
     PetscOptionsEnd();
     if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
     PetscCheck(probe_interval_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -probe_interval = %g is out of range: allowed > 0", probe_interval_);
+    PetscCheck(breaker_cell_ >= 1 && breaker_cell_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_cell = %g is out of range: allowed 1 <= breaker_cell <= 10", breaker_cell_);
+    PetscCheck(breaker_min_cells_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_min_cells = %d is out of range: allowed >= 1", (int)breaker_min_cells_);
   }
   c_ = make_mps_constants(mps_);
   PetscCall(ppe_.create(comm));
@@ -85,6 +92,7 @@ PetscErrorCode Simulation::initialize() {
                  "Option -gauge_x: gauge at x = %g m is outside the flume (%g m to %g m)", x, layout_.x_paddle,
                  layout_.x_end);
     PetscCall(mark_permeable_owned());
+    breaker_.setup(layout_, geometry_.box.ymax, breaker_cell_ * mps_.d0, breaker_min_cells_);
     if (wave_.type != "none") {
       const double h = layout_.depth;
       wave_height_local_ = wave_.height > 0 ? wave_.height
@@ -165,6 +173,7 @@ PetscErrorCode Simulation::step() {
   PetscCall(assemble_ppe());
   PetscCall(solve_ppe());
   PetscCall(correct());
+  PetscCall(keep_fluid_off_walls());
   t_ += dt_;
   ++step_;
   PetscCall(check_state());
@@ -269,6 +278,15 @@ PetscErrorCode Simulation::predict_explicit() {
     if (!is_fluid(p_.kind[i])) continue;
     p_.u[i] += dt * (nu * lap_u_[i] + drag_x_[i]);
     p_.v[i] += dt * (nu * lap_v_[i] - g + drag_y_[i]);
+    if (layout_.damping_rate > 0.0 && p_.x[i] > layout_.damping_start) {
+      // Absorbing zone: implicit relaxation of the velocity towards rest, its rate rising
+      // as s^2 from 0 at the zone's start to damping_rate at the end wall, so the wave
+      // meets no sudden change of medium to reflect from.
+      const double s = (p_.x[i] - layout_.damping_start) / (layout_.x_end - layout_.damping_start);
+      const double f = 1.0 / (1.0 + dt * layout_.damping_rate * s * s);
+      p_.u[i] *= f;
+      p_.v[i] *= f;
+    }
     p_.x[i] += dt * p_.u[i];
     p_.y[i] += dt * p_.v[i];
   }
@@ -330,8 +348,8 @@ PetscErrorCode Simulation::record_probes() {
       fprintf(gauge_csv_, "\n");
     }
   }
-  double sx = 0.0, sy = 0.0;
-  PetscCall(measure_runup(comm_, p_, layout_, mps_.d0, &sx, &sy));
+  double sx = std::numeric_limits<double>::quiet_NaN(), sy = sx;
+  if (layout_.slope > 0) PetscCall(measure_runup(comm_, p_, layout_, mps_.d0, &sx, &sy));
   const double r = sy - layout_.depth;
   if (std::isfinite(r) && r > max_runup_) {
     max_runup_ = r;
@@ -339,6 +357,12 @@ PetscErrorCode Simulation::record_probes() {
     max_runup_x_ = sx;
   }
   if (rank_ == 0 && runup_csv_) fprintf(runup_csv_, "%.6f,%.6g,%.6g,%.6g\n", t_, sx, sy, r);
+  BreakerObservation b;
+  PetscCall(breaker_.observe(comm_, p_, t_, &b));
+  if (rank_ == 0 && breaker_csv_)
+    fprintf(breaker_csv_, "%.6f,%lld,%.6g,%.6g,%lld,%.6g,%.6g,%lld,%lld\n", t_, (long long)b.covered_air_cells, b.tip_x,
+            b.tip_y, (long long)b.pocket_cells, b.pocket_front_x, b.pocket_y, (long long)b.splash_particles,
+            (long long)b.body_cells);
   PetscFunctionReturn(0);
 }
 
@@ -409,6 +433,42 @@ PetscErrorCode Simulation::correct() {
     p_.v[i] += dv;
     p_.x[i] += dt_ * du;
     p_.y[i] += dt_ * dv;
+  }
+  PetscCall(PetscLogEventEnd(ev_.correct, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+// A last guard of the flume's walls, not in the paper. Under a swash film the bed's wall
+// particles are free-surface (p = 0) rows, so nothing but the collision model pushes a
+// fluid particle back; over many steps one can sink between two wall particles into the
+// dummy rows, where its number density and pressure explode. Any fluid particle whose
+// centre has crossed the bed's surface line (or the paddle face) is put back on it and
+// loses its velocity into the wall. In a well-resolved region this never acts; the count
+// is reported in summary.json so a run shows how often it did.
+PetscErrorCode Simulation::keep_fluid_off_walls() {
+  PetscFunctionBeginUser;
+  if (case_type_ != "flume" || !wall_reflection_) PetscFunctionReturn(0);
+  PetscCall(PetscLogEventBegin(ev_.correct, 0, 0, 0, 0));
+  const double paddle = wavemaker_ ? wavemaker_->position(t_ + dt_) : 0.0;
+  const double paddle_u = wavemaker_ ? wavemaker_->velocity(t_ + dt_) : 0.0;
+  for (std::size_t i = 0; i < p_.n_owned; ++i) {
+    if (!is_fluid(p_.kind[i])) continue;
+    if (p_.x[i] < paddle && p_.y[i] < layout_.wall_top) {
+      p_.x[i] = paddle;
+      p_.u[i] = std::max(p_.u[i], paddle_u);
+      ++wall_reflections_;
+    }
+    double nx = 0.0, ny = 0.0;
+    const double sigma = layout_.bed_signed_distance(p_.x[i], p_.y[i], &nx, &ny);
+    if (sigma >= 0.0) continue;
+    p_.x[i] -= sigma * nx;
+    p_.y[i] -= sigma * ny;
+    const double un = p_.u[i] * nx + p_.v[i] * ny;
+    if (un < 0.0) {
+      p_.u[i] -= un * nx;
+      p_.v[i] -= un * ny;
+    }
+    ++wall_reflections_;
   }
   PetscCall(PetscLogEventEnd(ev_.correct, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -495,7 +555,7 @@ PetscErrorCode Simulation::prepare_output_dir() {
         const std::string name = entry.path().filename().string();
         if ((name.rfind("step_", 0) == 0 && entry.path().extension() == ".h5") || name == "particles.xmf" ||
             name == "summary.json" || name == "step_log.csv" || name == "diagnostic_final.h5" ||
-            name == "runup.csv" || name == "gauges.csv")
+            name == "runup.csv" || name == "gauges.csv" || name == "breaker.csv")
           fs::remove(entry.path(), ec);
       }
     }
@@ -506,6 +566,9 @@ PetscErrorCode Simulation::prepare_output_dir() {
       runup_csv_ = fopen((dir_path / "runup.csv").c_str(), "w");
       PetscCheck(runup_csv_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s/runup.csv for writing", dir);
       fprintf(runup_csv_, "time,shoreline_x,shoreline_y,runup\n");
+      breaker_csv_ = fopen((dir_path / "breaker.csv").c_str(), "w");
+      PetscCheck(breaker_csv_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s/breaker.csv for writing", dir);
+      fprintf(breaker_csv_, "time,covered_air_cells,jet_tip_x,jet_tip_y,pocket_cells,pocket_front_x,pocket_y,splash_particles,body_cells\n");
       if (!gauge_x_.empty()) {
         gauge_csv_ = fopen((dir_path / "gauges.csv").c_str(), "w");
         PetscCheck(gauge_csv_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s/gauges.csv for writing", dir);
@@ -589,10 +652,13 @@ PetscErrorCode Simulation::write_summary() {
   }
   double final_imbalance = 1.0;
   PetscCall(decomp_.imbalance_global(p_, &final_imbalance));
+  std::int64_t reflections = 0;
+  PetscCallMPI(MPI_Reduce(&wall_reflections_, &reflections, 1, MPI_INT64_T, MPI_SUM, 0, comm_));
   if (rank_ != 0) PetscFunctionReturn(0);
   if (step_log_) fflush(step_log_);
   if (runup_csv_) fflush(runup_csv_);
   if (gauge_csv_) fflush(gauge_csv_);
+  if (breaker_csv_) fflush(breaker_csv_);
   std::int64_t total = 0;
   for (auto k : by_kind) total += k;
   nlohmann::json j;
@@ -617,6 +683,14 @@ PetscErrorCode Simulation::write_summary() {
                   {"permeable_thickness", layout_.permeable ? layout_.permeable_thickness : 0.0}};
     if (max_runup_ > -1e299)
       j["max_runup"] = {{"elevation", max_runup_}, {"time", max_runup_time_}, {"shoreline_x", max_runup_x_}};
+    const BreakerEvents &be = breaker_.events();
+    nlohmann::json br = {{"plunging", be.jet && be.touchdown}, {"jet", be.jet}, {"touchdown", be.touchdown},
+                         {"cell", breaker_.cell()}, {"min_cells", breaker_.min_cells()},
+                         {"max_splash_particles", be.max_splash_particles}, {"max_splash_time", be.max_splash_time}};
+    if (be.jet) br["jet_emission"] = {{"time", be.jet_time}, {"x", be.jet_x}, {"y", be.jet_y}};
+    if (be.touchdown) br["jet_touchdown"] = {{"time", be.touchdown_time}, {"x", be.touchdown_x}, {"y", be.touchdown_y}};
+    j["breaker"] = br;
+    j["wall_reflections"] = reflections;
     if (wavemaker_) j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_}, {"period", wave_.period}};
   }
   nlohmann::json rebalances = nlohmann::json::array();

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary/breaker_detector.hpp"
 #include "cases/case_builder.hpp"
 #include "cases/flume_case.hpp"
 #include "waves/piston_wavemaker.hpp"
@@ -63,6 +64,7 @@ class Simulation {
   PetscErrorCode assemble_ppe();
   PetscErrorCode solve_ppe();
   PetscErrorCode correct();
+  PetscErrorCode keep_fluid_off_walls();
   PetscErrorCode check_state();
   PetscErrorCode move_wavemaker();
   PetscErrorCode mark_permeable_owned();
@@ -93,7 +95,12 @@ class Simulation {
   std::vector<double> gauge_eta_;
   double probe_interval_ = 0.01, next_probe_ = 0.0;
   double max_runup_ = -1e300, max_runup_time_ = 0.0, max_runup_x_ = 0.0;
-  FILE *gauge_csv_ = nullptr, *runup_csv_ = nullptr;
+  FILE *gauge_csv_ = nullptr, *runup_csv_ = nullptr, *breaker_csv_ = nullptr;
+  BreakerDetector breaker_;
+  PetscBool wall_reflection_ = PETSC_TRUE;
+  std::int64_t wall_reflections_ = 0;  // owned particles put back, summed over steps
+  double breaker_cell_ = 2.0;
+  PetscInt breaker_min_cells_ = 3;
   MpsConstants c_;
   LogEvents ev_;
 

@@ -25,20 +25,36 @@ namespace {
 // Shortest length that lets the slope rise `rise` above the flat bottom.
 double length_for_rise(const FlumeParams &f, double rise) { return f.flat_length + rise / f.slope; }
 
-struct Segment {
-  double ax, ay, bx, by;
-};
-
-double distance_to_segment(const Segment &s, double x, double y) {
-  const double dx = s.bx - s.ax, dy = s.by - s.ay;
-  const double len2 = dx * dx + dy * dy;
-  double t = len2 > 0.0 ? ((x - s.ax) * dx + (y - s.ay) * dy) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  const double ex = s.ax + t * dx - x, ey = s.ay + t * dy - y;
-  return std::sqrt(ex * ex + ey * ey);
-}
-
 }  // namespace
+
+double FlumeLayout::bed_signed_distance(double x, double y, double *nx, double *ny) const {
+  double best = 1e300, bx = x, by = y;
+  for (std::size_t k = 0; k + 1 < poly_x.size(); ++k) {
+    const double ax = poly_x[k], ay = poly_y[k], dx = poly_x[k + 1] - ax, dy = poly_y[k + 1] - ay;
+    const double len2 = dx * dx + dy * dy;
+    const double t = len2 > 0.0 ? std::clamp(((x - ax) * dx + (y - ay) * dy) / len2, 0.0, 1.0) : 0.0;
+    const double px = ax + t * dx, py = ay + t * dy;
+    const double d2 = (px - x) * (px - x) + (py - y) * (py - y);
+    if (d2 < best) {
+      best = d2;
+      bx = px;
+      by = py;
+    }
+  }
+  const double dist = std::sqrt(best);
+  const bool solid = x > x_end || y < impermeable_y(x);
+  if (nx && ny) {
+    if (dist > 0.0) {
+      const double s = solid ? -1.0 : 1.0;
+      *nx = s * (x - bx) / dist;
+      *ny = s * (y - by) / dist;
+    } else {
+      *nx = 0.0;
+      *ny = 1.0;
+    }
+  }
+  return solid ? -dist : dist;
+}
 
 PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParams &p) {
   PetscFunctionBeginUser;
@@ -47,7 +63,7 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
   PetscOptionsBegin(comm, nullptr, "Flume with slope and permeable layer", nullptr);
   PetscCall(PetscOptionsReal("-flume_depth", "Still-water depth at the wavemaker [m], >= 2 d0", nullptr, p.depth, &p.depth, nullptr));
   PetscCall(PetscOptionsReal("-flume_flat_length", "Flat bottom from the paddle's rest position to the slope toe [m], > 0", nullptr, p.flat_length, &p.flat_length, nullptr));
-  PetscCall(PetscOptionsReal("-flume_slope", "Slope gradient (0.1 is 1/10) [-], 0 < slope <= 1", nullptr, p.slope, &p.slope, nullptr));
+  PetscCall(PetscOptionsReal("-flume_slope", "Slope gradient (0.1 is 1/10) [-], 0 (flat channel to the end wall) or 0 < slope <= 1", nullptr, p.slope, &p.slope, nullptr));
   PetscCall(PetscOptionsReal("-flume_runup_height", "Height the slope must rise above still water before the end wall [m], >= 0", nullptr, p.runup_height, &p.runup_height, nullptr));
   PetscCall(PetscOptionsReal("-flume_length", "Paddle rest position to the end wall [m], 0 (automatic: toe + (depth + runup_height) / slope) or at least that", nullptr, p.length, &p.length, nullptr));
   PetscCall(PetscOptionsReal("-flume_wall_height", "Paddle and end wall tops above still water [m], >= d0", nullptr, p.wall_height, &p.wall_height, nullptr));
@@ -60,14 +76,24 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
   PetscCall(PetscOptionsReal("-permeable_cd", "Drag coefficient C_D of the layer (eq. 10) [-], > 0", nullptr, p.permeable_cd, &p.permeable_cd, nullptr));
   PetscCall(PetscOptionsReal("-permeable_alpha", "Radius of the velocity average u_bar (eq. 10) [d0], 0 < alpha <= max(re_density, re_laplacian)", nullptr, p.permeable_alpha, &p.permeable_alpha, nullptr));
   PetscCall(PetscOptionsReal("-permeable_grain_size", "Drag length D of the layer (eq. 10) [m], 0 (d0) or > 0", nullptr, p.permeable_grain_size, &p.permeable_grain_size, nullptr));
+  PetscCall(PetscOptionsReal("-damping_length", "Absorbing zone before the end wall [m], 0 (none) or 0 < length < flume_length - flume_flat_length on a slope, < flume_length on a flat channel", nullptr, p.damping_length, &p.damping_length, nullptr));
+  PetscCall(PetscOptionsReal("-damping_rate", "Velocity relaxation rate at the end wall, ramped up quadratically over the zone [1/s], > 0", nullptr, p.damping_rate, &p.damping_rate, nullptr));
   PetscOptionsEnd();
   p.permeable_start = start;
 
   MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.depth) && p.depth >= 2 * d0, "-flume_depth", p.depth, "flume_depth >= 2 d0 = %g m", 2 * d0);
   MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.flat_length) && p.flat_length > 0, "-flume_flat_length", p.flat_length, "flume_flat_length > 0");
-  MPSFLUME_FLUME_CHECK(comm, p.slope > 0 && p.slope <= 1, "-flume_slope", p.slope, "0 < flume_slope <= 1");
+  MPSFLUME_FLUME_CHECK(comm, p.slope >= 0 && p.slope <= 1, "-flume_slope", p.slope, "0 (flat channel) or 0 < flume_slope <= 1");
   MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.runup_height) && p.runup_height >= 0, "-flume_runup_height", p.runup_height, "flume_runup_height >= 0");
-  const double min_length = length_for_rise(p, p.depth + p.runup_height);
+  if (p.slope == 0) {
+    // A flat channel: the toe sits at the end wall, so bed_y is 0 everywhere.
+    MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.length) && p.length >= 4 * d0, "-flume_length", p.length,
+                         "flume_length >= 4 d0 = %g m (required with -flume_slope 0)", 4 * d0);
+    MPSFLUME_FLUME_CHECK(comm, p.permeable_thickness == 0, "-permeable_thickness", p.permeable_thickness,
+                         "0 with -flume_slope 0 (the layer lies on a slope)");
+    p.flat_length = p.length;
+  }
+  const double min_length = p.slope > 0 ? length_for_rise(p, p.depth + p.runup_height) : p.length;
   MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.length) && (p.length == 0 || p.length >= min_length * (1 - 1e-12)), "-flume_length", p.length,
                        "0 (automatic) or flume_length >= flume_flat_length + (flume_depth + flume_runup_height) / flume_slope = %g m, "
                        "so that the slope top is flume_runup_height above still water", min_length);
@@ -86,6 +112,11 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
   MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.permeable_grain_size) && p.permeable_grain_size >= 0, "-permeable_grain_size",
                        p.permeable_grain_size, "0 (d0) or permeable_grain_size > 0");
   if (p.permeable_grain_size == 0) p.permeable_grain_size = d0;
+  const double zone_max = p.slope > 0 ? p.length - p.flat_length : p.length;
+  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.damping_length) && p.damping_length >= 0 && p.damping_length < zone_max,
+                       "-damping_length", p.damping_length, "0 (none) or 0 < damping_length < %g m (the %s)", zone_max,
+                       p.slope > 0 ? "slope's length" : "channel's length");
+  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.damping_rate) && p.damping_rate > 0, "-damping_rate", p.damping_rate, "damping_rate > 0");
   PetscFunctionReturn(0);
 }
 
@@ -109,9 +140,11 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   const std::int64_t nd = walls.dummy_rows > 0 ? walls.dummy_rows : static_cast<std::int64_t>(std::ceil(mps.re_density));
   const std::int64_t ny_water = std::llround(flume.depth / d0);
   PetscCheck(ny_water >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "The flume depth %g m holds fewer than 2 rows at -d0 %g", flume.depth, d0);
-  PetscCheck(flume.slope > 0 && flume.flat_length > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "The flume needs flume_slope > 0 and flume_flat_length > 0 (got %g, %g)", flume.slope, flume.flat_length);
-  const double rise = flume.depth + flume.runup_height;
+  PetscCheck(flume.slope >= 0 && flume.flat_length > 0 && (flume.slope > 0 || flume.length > 0), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "The flume needs flume_slope >= 0, flume_flat_length > 0 and, on a flat channel, flume_length > 0 (got %g, %g, %g)",
+             flume.slope, flume.flat_length, flume.length);
+  const bool flat = flume.slope == 0;
+  const double rise = flat ? 0.0 : flume.depth + flume.runup_height;
   const double length = flume.length > 0 ? flume.length : length_for_rise(flume, rise);
   // The end wall face on a lattice line makes it a column of nodes like the tank's walls.
   const std::int64_t k_end = static_cast<std::int64_t>(std::ceil(length / d0 - 1e-9));
@@ -120,14 +153,18 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   L.d0 = d0;
   L.depth = ny_water * d0;
   L.x_paddle = 0.0;
-  L.x_toe = flume.flat_length;
+  L.x_toe = flat ? std::ceil(length / d0 - 1e-9) * d0 : flume.flat_length;
   L.slope = flume.slope;
   L.x_end = k_end * d0;
   const double bed_top = L.slope * (L.x_end - L.x_toe);
   PetscCheck(bed_top >= rise * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "The slope ends at y = %g m, below flume_depth + flume_runup_height = %g m: lengthen -flume_length (%g m) to at least %g m",
-             bed_top, rise, length, length_for_rise(flume, rise));
+             bed_top, rise, length, flat ? length : length_for_rise(flume, rise));
   L.wall_top = L.depth + flume.wall_height;
+  if (flume.damping_length > 0) {
+    L.damping_start = L.x_end - flume.damping_length;
+    L.damping_rate = flume.damping_rate;
+  }
   // The end wall stands at least a few rows above the slope's top so the corner is closed
   // even where the slope rises higher than the paddle.
   L.end_wall_top = std::max(L.wall_top, bed_top + (nd + 1) * d0);
@@ -147,10 +184,9 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
 
   // The impermeable bed as a polyline from behind the paddle to above the end wall; it
   // starts and ends far outside the lattice so its ends never set a distance.
-  std::vector<double> vx, vy;
   const auto vertex = [&](double x, double y) {
-    vx.push_back(x);
-    vy.push_back(y);
+    L.poly_x.push_back(x);
+    L.poly_y.push_back(y);
   };
   vertex(L.x_bed_left - 1.0, 0.0);
   vertex(L.x_toe, 0.0);
@@ -163,14 +199,7 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
     vertex(L.x_end, bed_top);
   }
   vertex(L.x_end, L.end_wall_top + 1.0);
-  std::vector<Segment> bed;
-  for (std::size_t k = 0; k + 1 < vx.size(); ++k) bed.push_back({vx[k], vy[k], vx[k + 1], vy[k + 1]});
-  const auto signed_distance = [&](double x, double y) {
-    double dist = 1e300;
-    for (const Segment &s : bed) dist = std::min(dist, distance_to_segment(s, x, y));
-    const bool solid = x > L.x_end || y < L.impermeable_y(x);
-    return solid ? -dist : dist;
-  };
+  const auto signed_distance = [&](double x, double y) { return L.bed_signed_distance(x, y); };
 
   // Lattice nodes sit at sigma = +-d0/2 on the flat bottom and the end wall, so the cuts
   // have no ties there; a node exactly on the slope line is fluid (the solid test is

@@ -36,12 +36,15 @@
 // bed (wall and dummy rows) lies under the layer.
 
 #include <cstdint>
+#include <vector>
 
 #include "cases/case_builder.hpp"
 #include "core/params.hpp"
 
 namespace mpsflume {
 
+// With flume_slope = 0 the bed is flat from the paddle to the end wall (the uniform-depth
+// channel): flume_length is then required and there is no toe, layer or runup.
 struct FlumeParams {
   double depth = 0.25;            // still-water depth at the wavemaker (m)
   double flat_length = 1.0;       // paddle rest position to slope toe (m)
@@ -55,6 +58,8 @@ struct FlumeParams {
   double permeable_cd = 1.53;     // C_D of eq. (10)
   double permeable_alpha = 2.0;   // averaging radius for u_bar (units of d0)
   double permeable_grain_size = 0.0;  // D of eq. (10) (m); 0: d0
+  double damping_length = 0.0;    // absorbing zone before the end wall (m); 0: none
+  double damping_rate = 20.0;     // relaxation rate at the end wall (1/s)
 };
 
 // Collective. Reads the -flume_* and -permeable_* keys, checks their ranges (an error names
@@ -78,6 +83,8 @@ struct FlumeLayout {
   double permeable_thickness = 0.0;  // normal to the slope
   double permeable_start = 0.0;
   double permeable_drop = 0.0;       // vertical thickness: thickness * sqrt(1 + slope^2)
+  double damping_start = 0.0;        // absorbing zone [damping_start, x_end); none if damping_rate = 0
+  double damping_rate = 0.0;
   std::int64_t count[kNumKinds] = {};  // global particles by kind
   std::int64_t count_permeable = 0;    // fluid particles starting inside the layer
 
@@ -96,6 +103,13 @@ struct FlumeLayout {
     const double top = bed_y(x);
     return y < top && y >= top - permeable_drop;
   }
+  // The impermeable bed as a polyline (flat bottom, slope or layer base with the step at
+  // the layer's start, end wall), from far behind the paddle to far above the end wall.
+  std::vector<double> poly_x, poly_y;
+  // Signed distance to that polyline, positive on the water side, and the unit normal
+  // pointing into the water at the nearest point (corners are rounded: the normal there
+  // points from the corner to (x, y)).
+  double bed_signed_distance(double x, double y, double *nx = nullptr, double *ny = nullptr) const;
   // Where the still-water level meets the bed surface.
   double x_still_shoreline() const { return x_toe + depth / slope; }
 };

@@ -1,0 +1,81 @@
+#pragma once
+// Plunging-breaker detection from the distributed particles: when a jet leaves the crest
+// (an overhang of the water body) and when it touches down (it closes a pocket of air).
+//
+// The water is seen through an occupancy grid of square cells of side `cell` (2 d0 by
+// default: big enough that a cell inside the water always holds a particle, small enough
+// to resolve a jet a few d0 thick). A cell is
+//   solid     if its centre lies below bed_y(x) + d0/2 (the bed surface, the top of a
+//             permeable layer; pore water is ignored) or beyond the end wall;
+//   water     if it holds at least one fluid particle and is not solid;
+//   empty     otherwise.
+// Water cells form components by 8-connectivity; the body is the component with the most
+// cells (the wave and everything joined to it), the rest are splash. Empty cells form
+// components by 4-connectivity; one that touches the top, the left or the right edge of
+// the grid is open air, any other is an enclosed air pocket.
+//
+//   covered air   an open-air cell with a body cell somewhere above it in its column and
+//                 a body or solid cell somewhere below it: air under an overhanging part
+//                 of the body. A steep but single-valued surface has none.
+//   jet emission  the first probe with at least `min_cells` covered-air cells. Its time,
+//                 and the position of the body cell above the most shoreward covered-air
+//                 cell (the jet tip), are recorded.
+//   touchdown     the first probe after emission with an enclosed pocket of at least
+//                 `min_cells` cells: the jet has closed onto the water ahead or the bed.
+//                 Position: the shoreward edge of that pocket (where the tip landed).
+//   plunging      both seen. A spilling breaker shows neither.
+//
+// The grid is reduced with one MPI_Allreduce (MAX) of one byte per cell, so every rank
+// labels the same grid and gets the same answer; no particle is gathered.
+
+#include <cstdint>
+#include <vector>
+
+#include <petscsys.h>
+
+#include "cases/flume_case.hpp"
+#include "core/particles.hpp"
+
+namespace mpsflume {
+
+struct BreakerObservation {
+  double time = 0.0;
+  std::int64_t covered_air_cells = 0;
+  double tip_x = 0.0, tip_y = 0.0;       // jet tip (NaN without covered air)
+  std::int64_t pocket_cells = 0;         // largest enclosed air pocket
+  double pocket_front_x = 0.0, pocket_y = 0.0;  // its shoreward edge and mean height (NaN without)
+  std::int64_t splash_particles = 0;     // fluid particles outside the body (above the bed)
+  std::int64_t body_cells = 0;
+};
+
+struct BreakerEvents {
+  bool jet = false, touchdown = false;
+  double jet_time = 0.0, jet_x = 0.0, jet_y = 0.0;
+  double touchdown_time = 0.0, touchdown_x = 0.0, touchdown_y = 0.0;
+  std::int64_t max_splash_particles = 0;
+  double max_splash_time = 0.0;
+};
+
+class BreakerDetector {
+ public:
+  // x range: paddle face to end wall; y range: the lowest bed point to `y_top`.
+  void setup(const FlumeLayout &layout, double y_top, double cell, std::int64_t min_cells);
+
+  // Collective. Observes the owned fluid particles [0, n_owned) and updates the events.
+  PetscErrorCode observe(MPI_Comm comm, const Particles &p, double t, BreakerObservation *obs);
+
+  const BreakerEvents &events() const { return events_; }
+  double cell() const { return h_; }
+  std::int64_t min_cells() const { return min_cells_; }
+
+ private:
+  FlumeLayout layout_;
+  double x0_ = 0, y0_ = 0, h_ = 0;
+  int nx_ = 0, ny_ = 0;
+  std::int64_t min_cells_ = 3;
+  std::vector<unsigned char> solid_, local_, occupied_;
+  std::vector<int> water_label_, air_label_, stack_;
+  BreakerEvents events_;
+};
+
+}  // namespace mpsflume

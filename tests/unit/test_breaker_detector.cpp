@@ -1,0 +1,133 @@
+// The breaker detector on synthetic water shapes drawn on the particle lattice: a calm
+// flume, a steep single-valued front, a plunging jet before and after it lands, and a
+// detached droplet. Every expected count follows from the shape drawn, cell by cell.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include "boundary/breaker_detector.hpp"
+
+using namespace mpsflume;
+
+namespace {
+
+constexpr double kD0 = 0.01;
+
+FlumeLayout flat_layout() {
+  FlumeLayout L;
+  L.d0 = kD0;
+  L.depth = 0.2;
+  L.x_toe = 3.0;  // flat bed under the whole test region
+  L.slope = 0.1;
+  L.x_end = 4.0;
+  L.x_bed_left = -0.05;
+  return L;
+}
+
+// Fluid particles on the lattice nodes ((i + 1/2) d0, (j + 1/2) d0) where inside(x, y).
+Particles draw(const std::function<bool(double, double)> &inside) {
+  Particles p;
+  std::int64_t id = 0;
+  for (int j = 0; j < 60; ++j)
+    for (int i = 0; i < 300; ++i) {
+      const double x = (i + 0.5) * kD0, y = (j + 0.5) * kD0;
+      if (inside(x, y)) p.push_back(x, y, 0, 0, kFluid, id++);
+    }
+  return p;
+}
+
+BreakerObservation observe(BreakerDetector &d, const Particles &p, double t) {
+  BreakerObservation o;
+  EXPECT_EQ(d.observe(PETSC_COMM_SELF, p, t, &o), 0);
+  return o;
+}
+
+// Still water to 0.2 m, from the paddle to x = 3 m.
+bool calm(double x, double y) { return x < 3.0 && y < 0.2; }
+
+}  // namespace
+
+TEST(BreakerDetector, calm_water_and_a_steep_front_show_no_jet) {
+  BreakerDetector d;
+  d.setup(flat_layout(), 0.6, 2 * kD0, 3);
+  const BreakerObservation o = observe(d, draw(calm), 0.0);
+  EXPECT_EQ(o.covered_air_cells, 0);
+  EXPECT_EQ(o.pocket_cells, 0);
+  EXPECT_EQ(o.splash_particles, 0);
+  // A vertical wall of water 0.2 m above the level: steep, but single-valued.
+  const auto front = [](double x, double y) { return calm(x, y) || (x > 1.0 && x < 1.3 && y < 0.4); };
+  const BreakerObservation f = observe(d, draw(front), 0.1);
+  EXPECT_EQ(f.covered_air_cells, 0);
+  EXPECT_FALSE(d.events().jet);
+}
+
+TEST(BreakerDetector, overhanging_jet_then_its_touchdown_are_detected_in_order) {
+  BreakerDetector d;
+  d.setup(flat_layout(), 0.6, 2 * kD0, 3);
+  // The crest: water to y = 0.4 over 1.0 < x < 1.3; the jet: a 4 cm thick arm at
+  // 0.36 < y < 0.40 reaching out to x = 1.5 over air (the level is at 0.2).
+  const auto crest = [](double x, double y) { return x > 1.0 && x < 1.3 && y < 0.4; };
+  const auto jet = [&](double x, double y) { return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4); };
+  const BreakerObservation o = observe(d, draw(jet), 0.5);
+  // Covered air: columns 1.3 <= x < 1.5 (10 cells of 2 cm), rows 0.2 <= y < 0.36 (8
+  // cells) = 80.
+  EXPECT_EQ(o.covered_air_cells, 80);
+  EXPECT_NEAR(o.tip_x, 1.49, 1e-12);  // centre of the last covered column
+  EXPECT_NEAR(o.tip_y, 0.37, 1e-12);  // centre of the body cell above it
+  EXPECT_EQ(o.pocket_cells, 0);
+  ASSERT_TRUE(d.events().jet);
+  EXPECT_DOUBLE_EQ(d.events().jet_time, 0.5);
+  EXPECT_FALSE(d.events().touchdown);
+
+  // The tip falls to the water ahead: a 4 cm column under it closes the air pocket
+  // 1.3 <= x < 1.46, 0.2 <= y < 0.36: 8 x 8 = 64 cells.
+  const auto landed = [&](double x, double y) { return jet(x, y) || (x >= 1.46 && x < 1.5 && y < 0.4); };
+  const BreakerObservation l = observe(d, draw(landed), 0.6);
+  EXPECT_EQ(l.pocket_cells, 64);
+  EXPECT_NEAR(l.pocket_front_x, 1.46, 1e-12);
+  ASSERT_TRUE(d.events().touchdown);
+  EXPECT_DOUBLE_EQ(d.events().touchdown_time, 0.6);
+  EXPECT_DOUBLE_EQ(d.events().jet_time, 0.5);  // latched at the first sighting
+}
+
+TEST(BreakerDetector, a_pocket_before_any_jet_is_not_a_touchdown_and_a_droplet_is_splash) {
+  BreakerDetector d;
+  d.setup(flat_layout(), 0.6, 2 * kD0, 3);
+  // A bubble of 3 x 3 cells in calm water, and a 2 x 2 particle droplet high above.
+  const auto shape = [](double x, double y) {
+    const bool bubble = x >= 0.5 && x < 0.56 && y >= 0.1 && y < 0.16;
+    const bool droplet = x >= 2.0 && x < 2.02 && y >= 0.5 && y < 0.52;
+    return (calm(x, y) && !bubble) || droplet;
+  };
+  const BreakerObservation o = observe(d, draw(shape), 0.2);
+  EXPECT_EQ(o.pocket_cells, 9);
+  EXPECT_EQ(o.splash_particles, 4);
+  // The droplet is not part of the body, so the air below it is not covered.
+  EXPECT_EQ(o.covered_air_cells, 0);
+  EXPECT_FALSE(d.events().jet);
+  EXPECT_FALSE(d.events().touchdown);
+  EXPECT_EQ(d.events().max_splash_particles, 4);
+}
+
+TEST(BreakerDetector, water_in_a_permeable_layer_counts_as_bed) {
+  // A slope from x = 0.5 with a layer: its pores, full or empty, are below bed_y and so
+  // solid; a dry patch of layer under swash is not an air pocket.
+  FlumeLayout L = flat_layout();
+  L.x_toe = 0.5;
+  L.permeable = true;
+  L.permeable_start = 0.5;
+  L.permeable_thickness = 0.05;
+  L.permeable_drop = 0.05 * std::sqrt(1.01);
+  BreakerDetector d;
+  d.setup(L, 0.6, 2 * kD0, 3);
+  const auto shape = [&](double x, double y) {
+    const double bed = L.bed_y(x);
+    const bool pore_water = L.in_permeable_layer(x, y) && x < 1.5;  // dry above x = 1.5
+    const bool swash = y >= bed && y < std::max(0.2, bed + 0.04) && x < 3.0;
+    return (x < 0.5 && y < 0.2) || pore_water || swash;
+  };
+  const BreakerObservation o = observe(d, draw(shape), 0.0);
+  EXPECT_EQ(o.pocket_cells, 0);
+  EXPECT_EQ(o.covered_air_cells, 0);
+}
