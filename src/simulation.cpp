@@ -63,11 +63,13 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
     PetscCall(PetscOptionsReal("-probe_interval", "Simulated time between gauge and runup samples [s], > 0", nullptr, probe_interval_, &probe_interval_, nullptr));
     PetscCall(PetscOptionsBool("-wall_reflection", "Put fluid particles that cross the flume's bed or paddle surface back on it [bool]", nullptr, wall_reflection_, &wall_reflection_, nullptr));
     PetscCall(PetscOptionsReal("-breaker_cell", "Cell side of the breaker-detection grid [d0], 1 <= cell <= 10", nullptr, breaker_cell_, &breaker_cell_, nullptr));
+    PetscCall(PetscOptionsReal("-breaker_window", "Longest time from a jet's emission to its touchdown [s], > 0", nullptr, breaker_window_, &breaker_window_, nullptr));
     PetscCall(PetscOptionsInt("-breaker_min_cells", "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr, breaker_min_cells_, &breaker_min_cells_, nullptr));
     PetscOptionsEnd();
     if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
     PetscCheck(probe_interval_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -probe_interval = %g is out of range: allowed > 0", probe_interval_);
     PetscCheck(breaker_cell_ >= 1 && breaker_cell_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_cell = %g is out of range: allowed 1 <= breaker_cell <= 10", breaker_cell_);
+    PetscCheck(breaker_window_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_window = %g is out of range: allowed > 0", breaker_window_);
     PetscCheck(breaker_min_cells_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_min_cells = %d is out of range: allowed >= 1", (int)breaker_min_cells_);
   }
   c_ = make_mps_constants(mps_);
@@ -92,7 +94,7 @@ PetscErrorCode Simulation::initialize() {
                  "Option -gauge_x: gauge at x = %g m is outside the flume (%g m to %g m)", x, layout_.x_paddle,
                  layout_.x_end);
     PetscCall(mark_permeable_owned());
-    breaker_.setup(layout_, geometry_.box.ymax, breaker_cell_ * mps_.d0, breaker_min_cells_);
+    breaker_.setup(layout_, geometry_.box.ymax, breaker_cell_ * mps_.d0, breaker_min_cells_, breaker_window_);
     if (wave_.type != "none") {
       const double h = layout_.depth;
       wave_height_local_ = wave_.height > 0 ? wave_.height
@@ -358,7 +360,7 @@ PetscErrorCode Simulation::record_probes() {
   }
   if (rank_ == 0 && runup_csv_) fprintf(runup_csv_, "%.6f,%.6g,%.6g,%.6g\n", t_, sx, sy, r);
   BreakerObservation b;
-  PetscCall(breaker_.observe(comm_, p_, t_, &b));
+  PetscCall(breaker_.observe(comm_, p_, t_, wavemaker_ ? wavemaker_->position(t_) : 0.0, &b));
   if (rank_ == 0 && breaker_csv_)
     fprintf(breaker_csv_, "%.6f,%lld,%.6g,%.6g,%lld,%.6g,%.6g,%lld,%lld\n", t_, (long long)b.covered_air_cells, b.tip_x,
             b.tip_y, (long long)b.pocket_cells, b.pocket_front_x, b.pocket_y, (long long)b.splash_particles,
@@ -685,13 +687,23 @@ PetscErrorCode Simulation::write_summary() {
       j["max_runup"] = {{"elevation", max_runup_}, {"time", max_runup_time_}, {"shoreline_x", max_runup_x_}};
     const BreakerEvents &be = breaker_.events();
     nlohmann::json br = {{"plunging", be.jet && be.touchdown}, {"jet", be.jet}, {"touchdown", be.touchdown},
-                         {"cell", breaker_.cell()}, {"min_cells", breaker_.min_cells()},
+                         {"cell", breaker_.cell()}, {"min_cells", breaker_.min_cells()}, {"window", breaker_window_},
                          {"max_splash_particles", be.max_splash_particles}, {"max_splash_time", be.max_splash_time}};
     if (be.jet) br["jet_emission"] = {{"time", be.jet_time}, {"x", be.jet_x}, {"y", be.jet_y}};
+    if (be.first_jet) br["first_overhang"] = {{"time", be.first_jet_time}, {"x", be.first_jet_x}, {"y", be.first_jet_y}};
     if (be.touchdown) br["jet_touchdown"] = {{"time", be.touchdown_time}, {"x", be.touchdown_x}, {"y", be.touchdown_y}};
     j["breaker"] = br;
     j["wall_reflections"] = reflections;
-    if (wavemaker_) j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_}, {"period", wave_.period}};
+    if (wavemaker_) {
+      // The theory's numbers, so post-processing compares against exactly what was made.
+      j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_}, {"period", wave_.period}};
+      if (const CnoidalWave *cw = wavemaker_->cnoidal_wave())
+        j["wave"]["theory"] = {{"celerity", cw->C}, {"wavelength", cw->L}, {"crest_elevation", cw->eta_crest},
+                               {"trough_elevation", cw->eta_trough}, {"ursell", cw->ursell}, {"m", cw->m},
+                               {"one_minus_m", cw->m1}, {"depth", cw->h}};
+      else if (const SolitaryWave *sw = wavemaker_->solitary_wave())
+        j["wave"]["theory"] = {{"celerity", sw->c}, {"stroke", stroke(*sw)}, {"depth", sw->h}};
+    }
   }
   nlohmann::json rebalances = nlohmann::json::array();
   for (const auto &r : decomp_.stats().history)

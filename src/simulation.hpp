@@ -101,6 +101,7 @@ class Simulation {
   std::int64_t wall_reflections_ = 0;  // owned particles put back, summed over steps
   double breaker_cell_ = 2.0;
   PetscInt breaker_min_cells_ = 3;
+  double breaker_window_ = 1.0;
   MpsConstants c_;
   LogEvents ev_;
 

@@ -10,8 +10,10 @@ namespace {
 constexpr unsigned char kEmpty = 0, kWater = 1;
 }
 
-void BreakerDetector::setup(const FlumeLayout &layout, double y_top, double cell, std::int64_t min_cells) {
+void BreakerDetector::setup(const FlumeLayout &layout, double y_top, double cell, std::int64_t min_cells,
+                            double window) {
   layout_ = layout;
+  window_ = window;
   h_ = cell;
   min_cells_ = min_cells;
   const double y_low = std::min(0.0, layout.impermeable_y(layout.x_end));
@@ -37,8 +39,17 @@ void BreakerDetector::setup(const FlumeLayout &layout, double y_top, double cell
   events_ = BreakerEvents{};
 }
 
-PetscErrorCode BreakerDetector::observe(MPI_Comm comm, const Particles &p, double t, BreakerObservation *obs) {
+PetscErrorCode BreakerDetector::observe(MPI_Comm comm, const Particles &p, double t, double paddle_x,
+                                        BreakerObservation *obs) {
   PetscFunctionBeginUser;
+  // Columns up to one cell in front of the paddle face hold piston particles and water
+  // side by side; their empty cells are the piston, not air.
+  const int paddle_column = static_cast<int>(std::floor((paddle_x + h_ - x0_) / h_));
+  for (int j = 0; j < ny_; ++j)
+    for (int i = 0; i < nx_; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
+      solid_[c] = (solid_[c] & 1) | (i <= paddle_column ? 2 : 0);
+    }
   const auto cell_of = [&](double x, double y) -> long {
     const long i = static_cast<long>(std::floor((x - x0_) / h_)), j = static_cast<long>(std::floor((y - y0_) / h_));
     if (i < 0 || j < 0 || i >= nx_ || j >= ny_) return -1;
@@ -184,16 +195,27 @@ PetscErrorCode BreakerDetector::observe(MPI_Comm comm, const Particles &p, doubl
   }
   PetscCallMPI(MPI_Allreduce(&splash_local, &o.splash_particles, 1, MPI_INT64_T, MPI_SUM, comm));
 
-  if (!events_.jet && o.covered_air_cells >= min_cells_) {
-    events_.jet = true;
-    events_.jet_time = t;
-    events_.jet_x = o.tip_x;
-    events_.jet_y = o.tip_y;
-  } else if (events_.jet && !events_.touchdown && o.pocket_cells >= min_cells_) {
-    events_.touchdown = true;
-    events_.touchdown_time = t;
-    events_.touchdown_x = o.pocket_front_x;
-    events_.touchdown_y = o.pocket_y;
+  // A jet is a candidate until its touchdown is seen within the window, shoreward of the
+  // point it left; a candidate that lapses makes way for the next overhang.
+  if (!events_.touchdown) {
+    if (events_.jet && t > events_.jet_time + window_) events_.jet = false;
+    if (!events_.jet && o.covered_air_cells >= min_cells_) {
+      events_.jet = true;
+      events_.jet_time = t;
+      events_.jet_x = o.tip_x;
+      events_.jet_y = o.tip_y;
+      if (!events_.first_jet) {
+        events_.first_jet = true;
+        events_.first_jet_time = t;
+        events_.first_jet_x = o.tip_x;
+        events_.first_jet_y = o.tip_y;
+      }
+    } else if (events_.jet && o.pocket_cells >= min_cells_ && o.pocket_front_x >= events_.jet_x - 5 * h_) {
+      events_.touchdown = true;
+      events_.touchdown_time = t;
+      events_.touchdown_x = o.pocket_front_x;
+      events_.touchdown_y = o.pocket_y;
+    }
   }
   if (o.splash_particles > events_.max_splash_particles) {
     events_.max_splash_particles = o.splash_particles;

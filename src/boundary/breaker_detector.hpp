@@ -6,7 +6,8 @@
 // default: big enough that a cell inside the water always holds a particle, small enough
 // to resolve a jet a few d0 thick). A cell is
 //   solid     if its centre lies below bed_y(x) + d0/2 (the bed surface, the top of a
-//             permeable layer; pore water is ignored) or beyond the end wall;
+//             permeable layer; pore water is ignored), beyond the end wall, or in a
+//             column up to one cell in front of the piston face;
 //   water     if it holds at least one fluid particle and is not solid;
 //   empty     otherwise.
 // Water cells form components by 8-connectivity; the body is the component with the most
@@ -20,9 +21,11 @@
 //   jet emission  the first probe with at least `min_cells` covered-air cells. Its time,
 //                 and the position of the body cell above the most shoreward covered-air
 //                 cell (the jet tip), are recorded.
-//   touchdown     the first probe after emission with an enclosed pocket of at least
-//                 `min_cells` cells: the jet has closed onto the water ahead or the bed.
-//                 Position: the shoreward edge of that pocket (where the tip landed).
+//   touchdown     a probe within `window` seconds after emission with an enclosed pocket
+//                 of at least `min_cells` cells whose shoreward edge is no more than five
+//                 cells behind the emission point (the tip may curl back as it falls): the jet has closed onto the water ahead
+//                 or the bed. Position: that edge (where the tip landed). A jet with no
+//                 touchdown in its window lapses, and the next overhang is the candidate.
 //   plunging      both seen. A spilling breaker shows neither.
 //
 // The grid is reduced with one MPI_Allreduce (MAX) of one byte per cell, so every rank
@@ -49,7 +52,10 @@ struct BreakerObservation {
 };
 
 struct BreakerEvents {
-  bool jet = false, touchdown = false;
+  // The jet whose touchdown was seen (or the live candidate), and the first overhang of
+  // the run whatever followed it.
+  bool jet = false, touchdown = false, first_jet = false;
+  double first_jet_time = 0.0, first_jet_x = 0.0, first_jet_y = 0.0;
   double jet_time = 0.0, jet_x = 0.0, jet_y = 0.0;
   double touchdown_time = 0.0, touchdown_x = 0.0, touchdown_y = 0.0;
   std::int64_t max_splash_particles = 0;
@@ -59,10 +65,12 @@ struct BreakerEvents {
 class BreakerDetector {
  public:
   // x range: paddle face to end wall; y range: the lowest bed point to `y_top`.
-  void setup(const FlumeLayout &layout, double y_top, double cell, std::int64_t min_cells);
+  // window: how long after its emission a jet may touch down (s).
+  void setup(const FlumeLayout &layout, double y_top, double cell, std::int64_t min_cells, double window);
 
-  // Collective. Observes the owned fluid particles [0, n_owned) and updates the events.
-  PetscErrorCode observe(MPI_Comm comm, const Particles &p, double t, BreakerObservation *obs);
+  // Collective. Observes the owned fluid particles [0, n_owned) and updates the events;
+  // paddle_x is the piston face's position now.
+  PetscErrorCode observe(MPI_Comm comm, const Particles &p, double t, double paddle_x, BreakerObservation *obs);
 
   const BreakerEvents &events() const { return events_; }
   double cell() const { return h_; }
@@ -73,6 +81,7 @@ class BreakerDetector {
   double x0_ = 0, y0_ = 0, h_ = 0;
   int nx_ = 0, ny_ = 0;
   std::int64_t min_cells_ = 3;
+  double window_ = 1.0;
   std::vector<unsigned char> solid_, local_, occupied_;
   std::vector<int> water_label_, air_label_, stack_;
   BreakerEvents events_;

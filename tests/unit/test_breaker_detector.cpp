@@ -39,7 +39,7 @@ Particles draw(const std::function<bool(double, double)> &inside) {
 
 BreakerObservation observe(BreakerDetector &d, const Particles &p, double t) {
   BreakerObservation o;
-  EXPECT_EQ(d.observe(PETSC_COMM_SELF, p, t, &o), 0);
+  EXPECT_EQ(d.observe(PETSC_COMM_SELF, p, t, 0.0, &o), 0);
   return o;
 }
 
@@ -50,7 +50,7 @@ bool calm(double x, double y) { return x < 3.0 && y < 0.2; }
 
 TEST(BreakerDetector, calm_water_and_a_steep_front_show_no_jet) {
   BreakerDetector d;
-  d.setup(flat_layout(), 0.6, 2 * kD0, 3);
+  d.setup(flat_layout(), 0.6, 2 * kD0, 3, 1.0);
   const BreakerObservation o = observe(d, draw(calm), 0.0);
   EXPECT_EQ(o.covered_air_cells, 0);
   EXPECT_EQ(o.pocket_cells, 0);
@@ -64,7 +64,7 @@ TEST(BreakerDetector, calm_water_and_a_steep_front_show_no_jet) {
 
 TEST(BreakerDetector, overhanging_jet_then_its_touchdown_are_detected_in_order) {
   BreakerDetector d;
-  d.setup(flat_layout(), 0.6, 2 * kD0, 3);
+  d.setup(flat_layout(), 0.6, 2 * kD0, 3, 1.0);
   // The crest: water to y = 0.4 over 1.0 < x < 1.3; the jet: a 4 cm thick arm at
   // 0.36 < y < 0.40 reaching out to x = 1.5 over air (the level is at 0.2).
   const auto crest = [](double x, double y) { return x > 1.0 && x < 1.3 && y < 0.4; };
@@ -91,9 +91,34 @@ TEST(BreakerDetector, overhanging_jet_then_its_touchdown_are_detected_in_order) 
   EXPECT_DOUBLE_EQ(d.events().jet_time, 0.5);  // latched at the first sighting
 }
 
+TEST(BreakerDetector, a_jet_lapses_without_touchdown_in_its_window_and_a_pocket_behind_it_does_not_count) {
+  BreakerDetector d;
+  d.setup(flat_layout(), 0.6, 2 * kD0, 3, 1.0);
+  const auto crest = [](double x, double y) { return x > 1.0 && x < 1.3 && y < 0.4; };
+  const auto jet = [&](double x, double y) { return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4); };
+  observe(d, draw(jet), 0.5);
+  ASSERT_TRUE(d.events().jet);
+  // A bubble far behind the jet (x = 0.5 m) within the window is not its touchdown.
+  const auto bubble = [](double x, double y) { return calm(x, y) && !(x >= 0.5 && x < 0.56 && y >= 0.1 && y < 0.16); };
+  observe(d, draw(bubble), 0.6);
+  EXPECT_FALSE(d.events().touchdown);
+  // After the window the jet lapses; a later overhang further on is the new candidate.
+  observe(d, draw(calm), 1.6);
+  EXPECT_FALSE(d.events().jet);
+  const auto jet2 = [&](double x, double y) {
+    return calm(x, y) || (x > 2.0 && x < 2.3 && y < 0.4) || (x >= 2.3 && x < 2.5 && y >= 0.36 && y < 0.4);
+  };
+  observe(d, draw(jet2), 1.7);
+  ASSERT_TRUE(d.events().jet);
+  EXPECT_DOUBLE_EQ(d.events().jet_time, 1.7);
+  EXPECT_NEAR(d.events().jet_x, 2.49, 1e-12);
+  EXPECT_TRUE(d.events().first_jet);
+  EXPECT_DOUBLE_EQ(d.events().first_jet_time, 0.5);
+}
+
 TEST(BreakerDetector, a_pocket_before_any_jet_is_not_a_touchdown_and_a_droplet_is_splash) {
   BreakerDetector d;
-  d.setup(flat_layout(), 0.6, 2 * kD0, 3);
+  d.setup(flat_layout(), 0.6, 2 * kD0, 3, 1.0);
   // A bubble of 3 x 3 cells in calm water, and a 2 x 2 particle droplet high above.
   const auto shape = [](double x, double y) {
     const bool bubble = x >= 0.5 && x < 0.56 && y >= 0.1 && y < 0.16;
@@ -120,7 +145,7 @@ TEST(BreakerDetector, water_in_a_permeable_layer_counts_as_bed) {
   L.permeable_thickness = 0.05;
   L.permeable_drop = 0.05 * std::sqrt(1.01);
   BreakerDetector d;
-  d.setup(L, 0.6, 2 * kD0, 3);
+  d.setup(L, 0.6, 2 * kD0, 3, 1.0);
   const auto shape = [&](double x, double y) {
     const double bed = L.bed_y(x);
     const bool pore_water = L.in_permeable_layer(x, y) && x < 1.5;  // dry above x = 1.5
