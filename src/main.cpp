@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/stop_signal.hpp"
 #include "simulation.hpp"
 
 static const char help[] =
@@ -48,7 +49,7 @@ PetscErrorCode check_unused_options(MPI_Comm comm) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode run_main(int argc, char **argv) {
+PetscErrorCode run_main(int argc, char **argv, bool *stopped_on_signal) {
   PetscFunctionBeginUser;
   const MPI_Comm comm = PETSC_COMM_WORLD;
   PetscBool help_requested = PETSC_FALSE;
@@ -59,8 +60,12 @@ PetscErrorCode run_main(int argc, char **argv) {
   PetscCall(sim.read_options(comm, case_name_from_args(argc, argv)));
   if (help_requested) PetscFunctionReturn(0);
   PetscCall(check_unused_options(comm));
+  // Installed before the set-up, so that a signal during it is not lost: it is acted on at the
+  // end of the first step.
+  PetscCall(mpsflume::install_stop_signal_handlers());
   PetscCall(sim.initialize());
   PetscCall(sim.run());
+  *stopped_on_signal = sim.stopped_on_signal();
   PetscFunctionReturn(0);
 }
 
@@ -68,9 +73,13 @@ PetscErrorCode run_main(int argc, char **argv) {
 
 int main(int argc, char **argv) {
   PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
-  const PetscErrorCode ierr = run_main(argc, argv);
+  bool stopped_on_signal = false;
+  const PetscErrorCode ierr = run_main(argc, argv, &stopped_on_signal);
   // A failed run exits non-zero through PETSc's error path; finalize either way.
   const PetscErrorCode fin = PetscFinalize();
-  if (ierr) return ierr < 256 ? static_cast<int>(ierr) : 1;
-  return fin ? 1 : 0;
+  // PETSc error codes share the range of exit statuses: a failure must never read as 75.
+  if (ierr) return ierr < 256 && ierr != mpsflume::kExitCheckpointedOnSignal ? static_cast<int>(ierr) : 1;
+  if (fin) return 1;
+  // The job script's cue to resubmit with -restart (README.md, docs/restart.md).
+  return stopped_on_signal ? mpsflume::kExitCheckpointedOnSignal : 0;
 }

@@ -9,6 +9,7 @@
 
 #include "boundary/surface_gauges.hpp"
 #include "cases/tank_case.hpp"
+#include "core/stop_signal.hpp"
 #include "mps/permeable_drag.hpp"
 #include "waves/cnoidal_wave.hpp"
 #include "waves/solitary_wave.hpp"
@@ -50,6 +51,7 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
   PetscCall(read_tank_params(comm, case_type_ == "dam_break", tank_));
   PetscCall(read_wall_params(comm, mps_, walls_));
   PetscCall(read_decomposition_params(comm, decomp_params_));
+  PetscCall(read_checkpoint_params(comm, ckpt_));
   PetscCall(read_flume_params(comm, mps_, flume_));
   PetscCall(read_wave_params(comm, wave_));
   {
@@ -77,6 +79,10 @@ PetscErrorCode Simulation::initialize() {
   PetscCall(PetscOptionsGetAll(nullptr, &all));
   options_text_ = all ? all : "";
   PetscCall(PetscFree(all));
+  // Read before the output directory is prepared: what may be kept there depends on it.
+  Particles restored;
+  bool same_layout = false;
+  if (!ckpt_.restart.empty()) PetscCall(read_restart_file(restored, &same_layout));
   PetscCall(prepare_output_dir());
   if (case_type_ == "flume") {
     PetscCall(build_flume_case(comm_, flume_, walls_, mps_, p_, geometry_, layout_));
@@ -115,7 +121,10 @@ PetscErrorCode Simulation::initialize() {
   }
   const double search_radius = (std::max(mps_.re_density, mps_.re_laplacian) + mps_.neighbor_skin) * mps_.d0;
   PetscCall(decomp_.setup(comm_, decomp_params_, geometry_.box, search_radius));
-  PetscCall(decomp_.partition(p_));
+  if (ckpt_.restart.empty())
+    PetscCall(decomp_.partition(p_));
+  else
+    PetscCall(restore_from_checkpoint(std::move(restored), same_layout));
   PetscCall(PetscPrintf(comm_, "mpsflume %s: %s on %d rank(s)\n", MPSFLUME_VERSION, geometry_.summary.c_str(), size_));
   PetscCall(PetscPrintf(comm_, "  n0 = %.6f (re %.2f d0), n0 = %.6f and lambda = %.6f d0^2 (re %.2f d0)\n",
                         c_.n0_density, mps_.re_density, c_.n0_laplacian, c_.lambda / (mps_.d0 * mps_.d0),
@@ -126,9 +135,16 @@ PetscErrorCode Simulation::initialize() {
 
 PetscErrorCode Simulation::run() {
   PetscFunctionBeginUser;
-  stats_.wall_start = MPI_Wtime();
-  next_output_ = 0.0;
-  PetscCall(write_output());
+  if (restarted_) {
+    // The output of the checkpoint's state, if it was due, was written by the earlier run.
+    stats_.wall_start = MPI_Wtime() - restart_state_.wall_elapsed;
+    ckpt_schedule_.start(ckpt_, restart_state_.next_checkpoint);
+  } else {
+    stats_.wall_start = MPI_Wtime();
+    next_output_ = 0.0;
+    ckpt_schedule_.start(ckpt_, ckpt_.interval);
+    PetscCall(write_output());
+  }
   PetscCall(PetscLogStagePush(ev_.stage_loop));
   const double t_end = time_.end_time;
   while (t_ < t_end * (1.0 - 1e-12) && (time_.max_steps < 0 || step_ < time_.max_steps)) {
@@ -141,9 +157,14 @@ PetscErrorCode Simulation::run() {
       PetscCall(write_output());
       PetscCall(PetscLogStagePop());
     }
+    bool stop = false;
+    PetscCall(checkpoint_if_due(&stop));
+    if (stop) break;
   }
   PetscCall(PetscLogStagePop());
-  if (out_.output_interval > 0 && stats_.outputs > 0 && next_output_ - out_.output_interval < t_ - 1e-12) {
+  // A run stopped on a signal continues from its checkpoint, where the next output is due
+  // as in an uninterrupted run; an extra snapshot here would not be part of that series.
+  if (!stopped_on_signal_ && out_.output_interval > 0 && stats_.outputs > 0 && next_output_ - out_.output_interval < t_ - 1e-12) {
     // The last step may end between output times: the final state is always written.
     PetscCall(write_output());
   }
@@ -459,7 +480,7 @@ PetscErrorCode Simulation::prepare_output_dir() {
     if (fs::exists(dir, ec)) {
       if (!fs::is_directory(dir, ec)) {
         status = 1;
-      } else if (!fs::is_empty(dir, ec) && !out_.overwrite) {
+      } else if (!fs::is_empty(dir, ec) && !out_.overwrite && !restart_in_place_) {
         status = 2;
       }
     } else if (!fs::create_directories(dir, ec) || ec) {
@@ -488,33 +509,24 @@ PetscErrorCode Simulation::prepare_output_dir() {
   PetscCheck(status != 4, comm_, PETSC_ERR_FILE_OPEN, "-output_dir %s is not writable", dir);
   if (rank_ == 0) {
     const fs::path dir_path(out_.output_dir);
-    if (out_.overwrite) {
+    if (restart_in_place_) {
+      // The run continues here: outputs after the checkpoint belong to an abandoned
+      // continuation (e.g. one killed after writing it).
+      remove_outputs_after(out_.output_dir, restart_state_.step);
+    } else if (out_.overwrite) {
       // Files of the earlier run that this run would not replace must not mix with it.
       std::error_code ec;
       for (const auto &entry : fs::directory_iterator(dir_path, ec)) {
         const std::string name = entry.path().filename().string();
-        if ((name.rfind("step_", 0) == 0 && entry.path().extension() == ".h5") || name == "particles.xmf" ||
+        if (((name.rfind("step_", 0) == 0 || name.rfind("checkpoint_", 0) == 0) && entry.path().extension() == ".h5") ||
+            name == "particles.xmf" ||
             name == "summary.json" || name == "step_log.csv" || name == "diagnostic_final.h5" ||
             name == "runup.csv" || name == "gauges.csv")
           fs::remove(entry.path(), ec);
       }
     }
-    step_log_ = fopen((dir_path / "step_log.csv").c_str(), "w");
-    PetscCheck(step_log_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s/step_log.csv for writing", dir);
-    fprintf(step_log_, "step,time,dt,ppe_iterations,max_velocity,particles,wall_time\n");
-    if (case_type_ == "flume") {
-      runup_csv_ = fopen((dir_path / "runup.csv").c_str(), "w");
-      PetscCheck(runup_csv_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s/runup.csv for writing", dir);
-      fprintf(runup_csv_, "time,shoreline_x,shoreline_y,runup\n");
-      if (!gauge_x_.empty()) {
-        gauge_csv_ = fopen((dir_path / "gauges.csv").c_str(), "w");
-        PetscCheck(gauge_csv_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s/gauges.csv for writing", dir);
-        fprintf(gauge_csv_, "time");
-        for (double x : gauge_x_) fprintf(gauge_csv_, ",eta_x%.4g", x);
-        fprintf(gauge_csv_, "\n");
-      }
-    }
   }
+  PetscCall(open_csv_series(restart_in_place_));
   xdmf_ = std::make_unique<XdmfWriter>(out_.output_dir, "particles.xmf");
   PetscFunctionReturn(0);
 }
@@ -599,6 +611,11 @@ PetscErrorCode Simulation::write_summary() {
   j["case"] = case_name_;
   j["case_type"] = case_type_;
   j["version"] = MPSFLUME_VERSION;
+  j["status"] = stopped_on_signal_ ? "checkpointed_on_signal" : "completed";
+  j["checkpoint"] = last_checkpoint_.empty() ? nlohmann::json(nullptr) : nlohmann::json(last_checkpoint_);
+  j["restarts"] = restarts_;
+  if (restarted_) j["restarted_from"] = {{"file", ckpt_.restart}, {"step", restart_state_.step}, {"time", restart_state_.time}};
+  if (stopped_on_signal_) j["signal"] = stop_signal_received();
   j["steps"] = stats_.steps = step_;
   j["simulated_time"] = t_;
   j["wall_time"] = wall;

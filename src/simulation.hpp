@@ -13,6 +13,7 @@
 #include "core/log_events.hpp"
 #include "core/params.hpp"
 #include "core/particles.hpp"
+#include "io/checkpoint.hpp"
 #include "mps/neighbor_grid.hpp"
 #include "mps/operators.hpp"
 #include "parallel/decomposition.hpp"
@@ -45,6 +46,9 @@ class Simulation {
   // Collective. Time loop to end_time (or max_steps), with output; then the summary.
   PetscErrorCode run();
 
+  // Whether run() stopped early on SIGTERM/SIGUSR1 after writing a checkpoint.
+  bool stopped_on_signal() const { return stopped_on_signal_; }
+
   const Particles &particles() const { return p_; }
   const MpsConstants &constants() const { return c_; }
 
@@ -69,6 +73,13 @@ class Simulation {
   PetscErrorCode record_probes();
 
   PetscErrorCode prepare_output_dir();
+  PetscErrorCode open_csv_series(bool continue_series);
+  // Checkpoint and restart (simulation_checkpoint.cpp).
+  PetscErrorCode read_restart_file(Particles &restored, bool *same_layout);
+  PetscErrorCode restore_from_checkpoint(Particles &&restored, bool same_layout);
+  PetscErrorCode checkpoint_if_due(bool *stop);
+  PetscErrorCode write_checkpoint_now();
+  RunState make_run_state();
   PetscErrorCode write_output();
   PetscErrorCode write_step_log();
   PetscErrorCode write_summary();
@@ -114,6 +125,16 @@ class Simulation {
   PetscInt step_ = 0;
   RunStats stats_;
   std::string options_text_;
+
+  CheckpointParams ckpt_;
+  CheckpointSchedule ckpt_schedule_;
+  RunState restart_state_;        // as read from -restart, until run() has used it
+  bool restarted_ = false;
+  bool restart_in_place_ = false; // -restart names a checkpoint in -output_dir itself
+  PetscInt restarts_ = 0;
+  std::string last_checkpoint_;
+  PetscInt last_checkpoint_step_ = -1;
+  bool stopped_on_signal_ = false;
 };
 
 }  // namespace mpsflume

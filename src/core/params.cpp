@@ -132,4 +132,20 @@ PetscErrorCode read_decomposition_params(MPI_Comm comm, DecompositionParams &p) 
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode read_checkpoint_params(MPI_Comm comm, CheckpointParams &p) {
+  PetscFunctionBeginUser;
+  char path[PETSC_MAX_PATH_LEN] = "";
+  PetscBool restart_set = PETSC_FALSE;
+  PetscOptionsBegin(comm, nullptr, "Checkpoint and restart", nullptr);
+  PetscCall(PetscOptionsReal("-checkpoint_interval", "Simulated time between checkpoints [s], >= 0 (0: off)", nullptr, p.interval, &p.interval, nullptr));
+  PetscCall(PetscOptionsReal("-checkpoint_wall_interval", "Wall-clock time between checkpoints [s], >= 0 (0: off)", nullptr, p.wall_interval, &p.wall_interval, nullptr));
+  PetscCall(PetscOptionsString("-restart", "Continue the run from this checkpoint file (checkpoint_NNNNNN.h5)", nullptr, path, path, sizeof(path), &restart_set));
+  PetscOptionsEnd();
+  p.restart = restart_set ? path : "";
+  MPSFLUME_CHECK_RANGE(comm, p.interval >= 0 && std::isfinite(p.interval), "-checkpoint_interval", p.interval, "checkpoint_interval >= 0");
+  MPSFLUME_CHECK_RANGE(comm, p.wall_interval >= 0 && std::isfinite(p.wall_interval), "-checkpoint_wall_interval", p.wall_interval, "checkpoint_wall_interval >= 0");
+  PetscCheck(!restart_set || path[0] != '\0', comm, PETSC_ERR_ARG_WRONG, "Option -restart needs a checkpoint file name");
+  PetscFunctionReturn(0);
+}
+
 }  // namespace mpsflume

@@ -65,6 +65,12 @@ struct DecompositionParams {
   double balance_threshold = 1.15;   // repartition when max/mean work exceeds this
 };
 
+struct CheckpointParams {
+  double interval = 0.0;       // s of simulated time between checkpoints; 0: off
+  double wall_interval = 0.0;  // s of wall-clock time between checkpoints; 0: off
+  std::string restart;         // checkpoint to continue from; empty: a fresh run
+};
+
 // Each reader is Collective and raises a PETSc error naming the key and the allowed
 // range when a value is out of range.
 PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p);
@@ -74,5 +80,6 @@ PetscErrorCode read_output_params(MPI_Comm comm, const std::string &case_name, O
 PetscErrorCode read_tank_params(MPI_Comm comm, bool dam_break, TankParams &p);
 PetscErrorCode read_wall_params(MPI_Comm comm, const MpsParams &mps, WallParams &p);
 PetscErrorCode read_decomposition_params(MPI_Comm comm, DecompositionParams &p);
+PetscErrorCode read_checkpoint_params(MPI_Comm comm, CheckpointParams &p);
 
 }  // namespace mpsflume

@@ -173,9 +173,50 @@ PetscErrorCode write_field(hid_t group, hid_t dxpl, const OutputField &f, const 
   PetscFunctionReturn(0);
 }
 
+// Rank 0 writes the whole array; the others take part in the collective call with nothing.
+template <typename T>
+PetscErrorCode write_replicated_array(hid_t group, hid_t dxpl, const char *name, hid_t disk_type,
+                                      hid_t mem_type, const std::vector<T> &values, int rank) {
+  PetscFunctionBeginUser;
+  const hsize_t n = values.size();
+  H5Handle file_space(H5Sclose);
+  H5Call(file_space.id = H5Screate_simple(1, &n, nullptr));
+  H5Handle dset(H5Dclose);
+  H5Call(dset.id = H5Dcreate2(group, name, disk_type, file_space.id, H5P_DEFAULT, H5P_DEFAULT,
+                              H5P_DEFAULT));
+  if (n > 0) {  // see write_field: an empty dataset has no storage
+    H5Handle mem_space(H5Sclose);
+    H5Call(mem_space.id = H5Screate_simple(1, &n, nullptr));
+    const hsize_t start = 0;
+    PetscCall(select_rows(file_space.id, mem_space.id, &start, &n, rank == 0 ? n : 0));
+    H5Call(H5Dwrite(dset.id, mem_type, mem_space.id, file_space.id, dxpl, values.data()));
+    PetscCall(mem_space.close());
+  }
+  PetscCall(dset.close());
+  PetscCall(file_space.close());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode write_state(hid_t file, hid_t dxpl, const H5State &state, int rank) {
+  PetscFunctionBeginUser;
+  H5Handle group(H5Gclose);
+  H5Call(group.id = H5Gcreate2(file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  for (const auto &[name, v] : state.reals)
+    PetscCall(write_scalar_attribute(group.id, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &v));
+  for (const auto &[name, v] : state.ints)
+    PetscCall(write_scalar_attribute(group.id, name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, &v));
+  for (const auto &[name, v] : state.strings) PetscCall(write_string_attribute(group.id, name.c_str(), v));
+  for (const auto &[name, v] : state.real_arrays)
+    PetscCall(write_replicated_array(group.id, dxpl, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, rank));
+  for (const auto &[name, v] : state.int_arrays)
+    PetscCall(write_replicated_array(group.id, dxpl, name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, v, rank));
+  PetscCall(group.close());
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode write_file(MPI_Comm comm, const std::string &file_name, const Particles &p,
                           double time, std::int64_t step, double dt,
-                          const std::string &options_text) {
+                          const std::string &options_text, const H5State *state) {
   PetscFunctionBeginUser;
   const std::int64_t n_local = static_cast<std::int64_t>(p.n_owned);
   std::int64_t first = 0, n_global = 0;
@@ -204,6 +245,7 @@ PetscErrorCode write_file(MPI_Comm comm, const std::string &file_name, const Par
   std::vector<unsigned char> buffer;
   for (const OutputField &f : output_fields())
     PetscCall(write_field(group.id, dxpl.id, f, p, first, n_global, buffer));
+  if (state) PetscCall(write_state(file.id, dxpl.id, *state, rank));
 
   PetscCall(dxpl.close());
   PetscCall(group.close());
@@ -238,10 +280,10 @@ PetscErrorCode open_field(hid_t group, const OutputField &f, H5Handle &dset, H5H
 
 PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const Particles &p,
                                   double time, std::int64_t step, double dt,
-                                  const std::string &options_text) {
+                                  const std::string &options_text, const H5State *state) {
   PetscFunctionBeginUser;
   const std::string tmp = path + ".tmp";
-  PetscCall(write_file(comm, tmp, p, time, step, dt, options_text));
+  PetscCall(write_file(comm, tmp, p, time, step, dt, options_text, state));
 
   // H5Fclose is collective, but the barrier makes explicit that no rank may still be
   // writing when the file appears under its final name.
@@ -259,6 +301,13 @@ PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const 
 
 PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particles &p,
                                  H5Header &header) {
+  PetscFunctionBeginUser;
+  PetscCall(read_particles_h5_rows(comm, path, -1, 0, p, header));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, std::int64_t first_row,
+                                      std::int64_t row_count, Particles &p, H5Header &header) {
   PetscFunctionBeginUser;
   PetscMPIInt rank, size;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
@@ -291,8 +340,11 @@ PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particl
     PetscCall(dset.close());
   }
   // 64-bit products: N * size overflows 32 bits long before N does.
-  const std::int64_t first = h.n_global * rank / size;
-  const std::int64_t last = h.n_global * (rank + 1) / size;
+  const std::int64_t first = first_row >= 0 ? first_row : h.n_global * rank / size;
+  const std::int64_t last = first_row >= 0 ? first_row + row_count : h.n_global * (rank + 1) / size;
+  PetscCheck(first >= 0 && last >= first && last <= h.n_global, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "rows %lld to %lld asked of %s, which has %lld", static_cast<long long>(first),
+             static_cast<long long>(last), path.c_str(), static_cast<long long>(h.n_global));
   const std::size_t n_local = static_cast<std::size_t>(last - first);
 
   // Filled aside and moved in at the end, so that a failed read leaves `p` as it was.
@@ -332,6 +384,91 @@ PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particl
   PetscCall(fapl.close());
   p = std::move(q);
   header = h;
+  PetscFunctionReturn(0);
+}
+
+namespace {
+
+struct StateNames {
+  std::vector<std::string> attributes, datasets;
+};
+
+herr_t collect_attribute(hid_t, const char *name, const H5A_info_t *, void *data) {
+  static_cast<StateNames *>(data)->attributes.emplace_back(name);
+  return 0;
+}
+
+herr_t collect_link(hid_t, const char *name, const H5L_info_t *, void *data) {
+  static_cast<StateNames *>(data)->datasets.emplace_back(name);
+  return 0;
+}
+
+PetscErrorCode type_class_of(hid_t type, H5T_class_t *cls) {
+  PetscFunctionBeginUser;
+  H5Call(*cls = H5Tget_class(type));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace
+
+PetscErrorCode read_state_h5(MPI_Comm comm, const std::string &path, H5State &state) {
+  PetscFunctionBeginUser;
+  H5Handle fapl(H5Pclose);
+  PetscCall(create_mpio_fapl(comm, fapl));
+  H5Handle file(H5Fclose);
+  H5Call(file.id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl.id));
+  htri_t has_state = 0;
+  H5Call(has_state = H5Lexists(file.id, "state", H5P_DEFAULT));
+  PetscCheck(has_state > 0, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "%s has no /state group: it is a snapshot, not a checkpoint", path.c_str());
+  H5Handle group(H5Gclose);
+  H5Call(group.id = H5Gopen2(file.id, "state", H5P_DEFAULT));
+  StateNames names;
+  H5Call(H5Aiterate2(group.id, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_attribute, &names));
+  H5Call(H5Literate(group.id, H5_INDEX_NAME, H5_ITER_INC, nullptr, collect_link, &names));
+  H5State s;
+  for (const std::string &name : names.attributes) {
+    H5Handle attr(H5Aclose), type(H5Tclose);
+    H5Call(attr.id = H5Aopen(group.id, name.c_str(), H5P_DEFAULT));
+    H5Call(type.id = H5Aget_type(attr.id));
+    H5T_class_t cls = H5T_NO_CLASS;
+    PetscCall(type_class_of(type.id, &cls));
+    PetscCall(type.close());
+    PetscCall(attr.close());
+    if (cls == H5T_FLOAT)
+      PetscCall(read_scalar_attribute(group.id, name.c_str(), H5T_NATIVE_DOUBLE, &s.reals[name]));
+    else if (cls == H5T_INTEGER)
+      PetscCall(read_scalar_attribute(group.id, name.c_str(), H5T_NATIVE_INT64, &s.ints[name]));
+    else
+      PetscCall(read_string_attribute(group.id, name.c_str(), s.strings[name]));
+  }
+  for (const std::string &name : names.datasets) {
+    H5Handle dset(H5Dclose), type(H5Tclose), space(H5Sclose);
+    H5Call(dset.id = H5Dopen2(group.id, name.c_str(), H5P_DEFAULT));
+    H5Call(type.id = H5Dget_type(dset.id));
+    H5Call(space.id = H5Dget_space(dset.id));
+    H5T_class_t cls = H5T_NO_CLASS;
+    PetscCall(type_class_of(type.id, &cls));
+    hssize_t n = 0;
+    H5Call(n = H5Sget_simple_extent_npoints(space.id));
+    // Independent reads: every rank wants the whole (small) array.
+    if (cls == H5T_FLOAT) {
+      std::vector<double> &v = s.real_arrays[name];
+      v.resize(static_cast<std::size_t>(n));
+      if (n > 0) H5Call(H5Dread(dset.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()));
+    } else {
+      std::vector<std::int64_t> &v = s.int_arrays[name];
+      v.resize(static_cast<std::size_t>(n));
+      if (n > 0) H5Call(H5Dread(dset.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()));
+    }
+    PetscCall(space.close());
+    PetscCall(type.close());
+    PetscCall(dset.close());
+  }
+  PetscCall(group.close());
+  PetscCall(file.close());
+  PetscCall(fapl.close());
+  state = std::move(s);
   PetscFunctionReturn(0);
 }
 

@@ -7,11 +7,15 @@
 //   /            attributes time (float64, s), step (int64), dt (float64, s), options (string)
 //   /particles   one dataset per output field, N rows, each with string attributes
 //                `unit` and `description`
+//   /state       only when a state is given (checkpoints): attributes for the scalars of
+//                H5State, one 1-D dataset per array
 // Only owned particles are written; rows are in rank order, so use `id` to match particles
 // between files.
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <vector>
 
 #include <mpi.h>
 #include <petscsys.h>
@@ -24,9 +28,22 @@ namespace mpsflume {
 // finished, so a run that dies mid-write never leaves a truncated file under the final name.
 // Ranks without particles must still call it. `options_text` is stored verbatim (as a C string).
 // A failed write may leave `path + ".tmp"` behind; the next write to `path` truncates it.
+// `state`, when given, must be the same on every rank.
+struct H5State;
 PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const Particles &p,
                                   double time, std::int64_t step, double dt,
-                                  const std::string &options_text);
+                                  const std::string &options_text,
+                                  const H5State *state = nullptr);
+
+// Named run state stored beside the particles, in full precision. The names are the HDF5
+// names; the file format knows nothing of their meaning (that is the checkpoint's job).
+struct H5State {
+  std::map<std::string, double> reals;
+  std::map<std::string, std::int64_t> ints;
+  std::map<std::string, std::string> strings;
+  std::map<std::string, std::vector<double>> real_arrays;
+  std::map<std::string, std::vector<std::int64_t>> int_arrays;
+};
 
 struct H5Header {
   double time = 0.0;
@@ -41,5 +58,12 @@ struct H5Header {
 // file written by any other number.
 PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particles &p,
                                  H5Header &header);
+// Collective on comm. As above, but this rank reads rows [first, first + count) instead of the
+// even slice (a restart on the writer's rank count gives every rank back its own rows, in
+// their order).
+PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, std::int64_t first,
+                                      std::int64_t count, Particles &p, H5Header &header);
+// Collective on comm. Every rank reads the whole /state group (it is small).
+PetscErrorCode read_state_h5(MPI_Comm comm, const std::string &path, H5State &state);
 
 }  // namespace mpsflume

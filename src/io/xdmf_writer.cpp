@@ -114,9 +114,21 @@ PetscErrorCode XdmfWriter::add(MPI_Comm comm, const std::string &h5_file_name_re
   // Every rank keeps the list, so any rank could take over writing and all agree on size().
   steps_.push_back(Step{h5_file_name_relative, time, n_global});
 
+  int err = 0;
+  PetscCall(write_document(comm, &err));
+  if (err != 0) {
+    steps_.pop_back();  // the document on disk does not list it, so neither do we
+    SETERRQ(comm, PETSC_ERR_FILE_WRITE, "cannot write XDMF document %s: %s", path().c_str(),
+            std::strerror(err));
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode XdmfWriter::write_document(MPI_Comm comm, int *err) const {
+  PetscFunctionBeginUser;
   PetscMPIInt rank;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  int err = 0;
+  *err = 0;
   if (rank == 0) {
     const std::string final_path = path();
     const std::string tmp = final_path + ".tmp";
@@ -127,18 +139,23 @@ PetscErrorCode XdmfWriter::add(MPI_Comm comm, const std::string &h5_file_name_re
         out << document();
         out.close();
       }
-      if (!out) err = errno ? errno : EIO;
+      if (!out) *err = errno ? errno : EIO;
     }
-    if (err == 0 && std::rename(tmp.c_str(), final_path.c_str()) != 0) err = errno ? errno : EIO;
-    if (err != 0) (void)std::remove(tmp.c_str());
+    if (*err == 0 && std::rename(tmp.c_str(), final_path.c_str()) != 0) *err = errno ? errno : EIO;
+    if (*err != 0) (void)std::remove(tmp.c_str());
   }
   // Same code on every rank, so no rank carries on into a collective the others have left.
-  PetscCallMPI(MPI_Bcast(&err, 1, MPI_INT, 0, comm));
-  if (err != 0) {
-    steps_.pop_back();  // the document on disk does not list it, so neither do we
-    SETERRQ(comm, PETSC_ERR_FILE_WRITE, "cannot write XDMF document %s: %s", path().c_str(),
-            std::strerror(err));
-  }
+  PetscCallMPI(MPI_Bcast(err, 1, MPI_INT, 0, comm));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode XdmfWriter::restore(MPI_Comm comm, std::vector<Step> steps) {
+  PetscFunctionBeginUser;
+  steps_ = std::move(steps);
+  int err = 0;
+  PetscCall(write_document(comm, &err));
+  PetscCheck(err == 0, comm, PETSC_ERR_FILE_WRITE, "cannot write XDMF document %s: %s", path().c_str(),
+             std::strerror(err));
   PetscFunctionReturn(0);
 }
 

@@ -24,18 +24,24 @@ class XdmfWriter {
   PetscErrorCode add(MPI_Comm comm, const std::string &h5_file_name_relative, double time,
                      std::int64_t n_global);
 
-  // Full path of the document.
-  std::string path() const;
-  std::size_t size() const { return steps_.size(); }
-
- private:
   struct Step {
     std::string h5_file;
     double time;
     std::int64_t n_global;
   };
 
+  // Collective on comm. Replaces the list (a restart continues the series of the run it
+  // continues) and rewrites the document, dropping entries the list no longer has.
+  PetscErrorCode restore(MPI_Comm comm, std::vector<Step> steps);
+
+  // Full path of the document.
+  std::string path() const;
+  std::size_t size() const { return steps_.size(); }
+  const std::vector<Step> &steps() const { return steps_; }
+
+ private:
   std::string document() const;
+  PetscErrorCode write_document(MPI_Comm comm, int *err) const;
 
   std::string directory_;
   std::string file_name_;

@@ -405,4 +405,18 @@ PetscErrorCode Decomposition::rebalance_if_needed(Particles &p, PetscInt step, P
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode Decomposition::restore(const std::vector<int> &owner, const MigrationStats &stats) {
+  PetscFunctionBeginUser;
+  PetscCheck(owner.size() == owner_.size(), PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
+             "the saved decomposition has %zu blocks, this one %zu: the domain or -block_cells differ",
+             owner.size(), owner_.size());
+  for (int o : owner)
+    PetscCheck(o >= 0 && o < size_, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
+               "the saved decomposition names rank %d, but there are %d", o, size_);
+  owner_ = owner;
+  stats_ = stats;
+  compute_neighbor_ranks();
+  PetscFunctionReturn(0);
+}
+
 }  // namespace mpsflume

@@ -68,7 +68,16 @@ class Decomposition {
   // Collective. Max over mean of the per-rank work (owned particles).
   PetscErrorCode imbalance_global(const Particles &p, double *value) const;
 
+  // Installs the block-to-rank map and counters saved by a run on the same number of ranks
+  // (a restart), so that later migrations and repartitions are exactly those of that run;
+  // partition() would not do, as METIS's result depends on the map it starts from.
+  // Particles are not moved: the caller restores each rank's own particles.
+  PetscErrorCode restore(const std::vector<int> &owner, const MigrationStats &stats);
+  // Keeps only the counters (a restart on another number of ranks, which partitions anew).
+  void restore_stats(const MigrationStats &stats) { stats_ = stats; }
+
   const MigrationStats &stats() const { return stats_; }
+  const std::vector<int> &owner_map() const { return owner_; }
   int rank() const { return rank_; }
   int size() const { return size_; }
   MPI_Comm comm() const { return comm_; }

@@ -1,0 +1,88 @@
+#pragma once
+// Checkpoints: the complete state of a run at the end of a step, so that it can continue
+// from there (-restart) on the same or another number of ranks.
+//
+// A checkpoint is a particle file of hdf5_particles (every field of the output contract,
+// all doubles in full precision, plus /options) with a /state group holding the RunState
+// below. On the writer's number of ranks every rank reads back exactly the rows it wrote,
+// in the same order, and the saved block-to-rank map is reinstalled: the continued run then
+// performs the same floating-point operations in the same order as an uninterrupted one.
+// docs/restart.md describes the layout and the guarantee.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <mpi.h>
+#include <petscsys.h>
+
+#include "core/params.hpp"
+#include "core/particles.hpp"
+#include "io/xdmf_writer.hpp"
+#include "parallel/decomposition.hpp"
+
+namespace mpsflume {
+
+// Everything besides the particles that the time loop carries from one step to the next,
+// and the records that the outputs and summary of the continued run need.
+struct RunState {
+  std::int64_t step = 0;
+  double time = 0.0, dt = 0.0;
+  double next_output = 0.0, next_probe = 0.0, next_checkpoint = 0.0;
+  // Run statistics, continued rather than restarted.
+  std::int64_t outputs = 0, ppe_iterations_sum = 0, ppe_iterations_max = 0, last_ppe_iterations = 0;
+  double max_speed = 0.0;
+  double wall_elapsed = 0.0;  // wall-clock seconds of this and all earlier segments of the run
+  std::int64_t restarts = 0;  // how many times the run was continued from a checkpoint
+  double max_runup = -1e300, max_runup_time = 0.0, max_runup_x = 0.0;
+  // The piston displacement X(t) is a pure function of t (piston_wavemaker.hpp); it is
+  // stored to check that on restart, not to restore it.
+  double wavemaker_position = 0.0;
+  std::vector<int> block_owner;
+  MigrationStats decomposition;
+  std::vector<XdmfWriter::Step> xdmf_steps;  // the outputs written so far, for particles.xmf
+  // Sizes of the CSV series at the checkpoint (-1: not written), so that a restart cuts off
+  // rows of a later, abandoned continuation.
+  std::int64_t step_log_bytes = -1, runup_bytes = -1, gauges_bytes = -1;
+  std::vector<std::int64_t> rank_rows;  // owned particles per writing rank (set by write)
+  std::int64_t ranks = 0;               // number of writing ranks (set by write)
+};
+
+// "checkpoint_<step, 6 digits>.h5"
+std::string checkpoint_file_name(std::int64_t step);
+// The step of a checkpoint_NNNNNN.h5 or step_NNNNNN.h5 file name; -1 for any other name.
+std::int64_t step_of_file_name(const std::string &name, const std::string &prefix);
+
+// Collective. Writes checkpoint_<state.step>.h5 in `dir` (through a temporary name and a
+// rename), then keeps only the `keep` newest checkpoints there. Returns the path written.
+PetscErrorCode write_checkpoint(MPI_Comm comm, const std::string &dir, const Particles &p, const RunState &state,
+                                const std::string &options_text, int keep, std::string *path);
+
+// Collective. Reads a checkpoint: on its writer's number of ranks each rank gets its own
+// rows back (*same_layout true), otherwise an even slice of them for partition().
+PetscErrorCode read_checkpoint(MPI_Comm comm, const std::string &path, Particles &p, RunState &state,
+                               std::string *options_text, bool *same_layout);
+
+// Not collective (rank 0). Removes step_*.h5 and checkpoint_*.h5 files in `dir` of steps after
+// `step`: the outputs of a continuation that is being replaced.
+void remove_outputs_after(const std::string &dir, std::int64_t step);
+
+// When the next checkpoint is due: every `interval` s of simulated time and every
+// `wall_interval` s of wall-clock time (either may be off).
+class CheckpointSchedule {
+ public:
+  // `next_time`: the simulated time of the next checkpoint (restored on restart).
+  void start(const CheckpointParams &params, double next_time);
+  // Collective: the same answer on every rank (rank 0's clock decides the wall-clock part).
+  PetscErrorCode due(MPI_Comm comm, double t, bool *due);
+  // After a checkpoint at simulated time t.
+  void written(double t);
+  double next_time() const { return next_time_; }
+
+ private:
+  CheckpointParams params_;
+  double next_time_ = 0.0;
+  double last_wall_ = 0.0;
+};
+
+}  // namespace mpsflume

@@ -1,0 +1,220 @@
+// The Simulation's side of checkpoint and restart: which members make up the RunState,
+// putting them back, and continuing the CSV series and the XDMF index of the earlier run.
+// The file format is io/checkpoint's; docs/restart.md gives the whole picture.
+
+#include <filesystem>
+
+#include "core/stop_signal.hpp"
+#include "io/xdmf_writer.hpp"
+#include "simulation.hpp"
+
+namespace mpsflume {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Rank 0 only. `bytes` >= 0 continues the file as it was at the checkpoint (rows written
+// after it are cut off); otherwise the file is started afresh with its header.
+PetscErrorCode open_series(const fs::path &path, std::int64_t bytes, const std::string &header, FILE **file) {
+  PetscFunctionBeginUser;
+  std::error_code ec;
+  if (bytes >= 0 && fs::exists(path, ec)) {
+    const auto size = fs::file_size(path, ec);
+    PetscCheck(!ec && size >= static_cast<std::uintmax_t>(bytes), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+               "%s is shorter than the %lld bytes it had at the checkpoint, so it was changed since; move it away "
+               "to continue without its earlier rows",
+               path.c_str(), static_cast<long long>(bytes));
+    fs::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
+    PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot truncate %s: %s", path.c_str(), ec.message().c_str());
+    *file = fopen(path.c_str(), "a");
+    PetscCheck(*file, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s for appending", path.c_str());
+    PetscFunctionReturn(0);
+  }
+  *file = fopen(path.c_str(), "w");
+  PetscCheck(*file, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s for writing", path.c_str());
+  fputs(header.c_str(), *file);
+  PetscFunctionReturn(0);
+}
+
+// Rank 0 only: the current size of a series, after flushing what the stream still holds.
+std::int64_t series_bytes(FILE *f) {
+  if (!f) return -1;
+  fflush(f);
+  return static_cast<std::int64_t>(ftell(f));
+}
+
+}  // namespace
+
+PetscErrorCode Simulation::open_csv_series(bool continue_series) {
+  PetscFunctionBeginUser;
+  if (rank_ != 0) PetscFunctionReturn(0);
+  const fs::path dir(out_.output_dir);
+  const RunState &r = restart_state_;
+  PetscCall(open_series(dir / "step_log.csv", continue_series ? r.step_log_bytes : -1,
+                        "step,time,dt,ppe_iterations,max_velocity,particles,wall_time\n", &step_log_));
+  if (case_type_ == "flume") {
+    PetscCall(open_series(dir / "runup.csv", continue_series ? r.runup_bytes : -1,
+                          "time,shoreline_x,shoreline_y,runup\n", &runup_csv_));
+    if (!gauge_x_.empty()) {
+      std::string header = "time";
+      char column[64];
+      for (double x : gauge_x_) {
+        snprintf(column, sizeof column, ",eta_x%.4g", x);
+        header += column;
+      }
+      PetscCall(open_series(dir / "gauges.csv", continue_series ? r.gauges_bytes : -1, header + "\n", &gauge_csv_));
+    }
+  }
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::read_restart_file(Particles &restored, bool *same_layout) {
+  PetscFunctionBeginUser;
+  int flags[2] = {0, 0};  // the file exists; it lies in -output_dir
+  if (rank_ == 0) {
+    std::error_code ec;
+    const fs::path file(ckpt_.restart);
+    flags[0] = fs::is_regular_file(file, ec) ? 1 : 0;
+    const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
+    flags[1] = flags[0] && fs::exists(out_.output_dir, ec) && fs::equivalent(parent, out_.output_dir, ec) ? 1 : 0;
+  }
+  PetscCallMPI(MPI_Bcast(flags, 2, MPI_INT, 0, comm_));
+  PetscCheck(flags[0], comm_, PETSC_ERR_FILE_OPEN, "Option -restart %s: no such checkpoint file", ckpt_.restart.c_str());
+  restart_in_place_ = flags[1] != 0;
+  std::string written_options;
+  PetscCall(read_checkpoint(comm_, ckpt_.restart, restored, restart_state_, &written_options, same_layout));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool same_layout) {
+  PetscFunctionBeginUser;
+  const RunState &r = restart_state_;
+  // The case was built from the options only for its geometry; its particle count is a cheap
+  // check that those options are the ones the checkpoint was written with.
+  std::int64_t n_built_local = static_cast<std::int64_t>(p_.n_owned), n_built = 0, n_saved = 0;
+  PetscCallMPI(MPI_Allreduce(&n_built_local, &n_built, 1, MPI_INT64_T, MPI_SUM, comm_));
+  for (std::int64_t n : r.rank_rows) n_saved += n;
+  PetscCheck(n_saved == n_built, comm_, PETSC_ERR_ARG_INCOMP,
+             "Checkpoint %s holds %lld particles, but the case options give %lld: restart with the options it was "
+             "written with (stored in its /options attribute)",
+             ckpt_.restart.c_str(), static_cast<long long>(n_saved), static_cast<long long>(n_built));
+  p_ = std::move(restored);
+  if (same_layout) {
+    PetscCall(decomp_.restore(r.block_owner, r.decomposition));
+  } else {
+    decomp_.restore_stats(r.decomposition);
+    PetscCall(decomp_.partition(p_));
+  }
+  t_ = r.time;
+  dt_ = r.dt;
+  step_ = static_cast<PetscInt>(r.step);
+  next_output_ = r.next_output;
+  next_probe_ = r.next_probe;
+  max_runup_ = r.max_runup;
+  max_runup_time_ = r.max_runup_time;
+  max_runup_x_ = r.max_runup_x;
+  stats_.outputs = static_cast<PetscInt>(r.outputs);
+  stats_.ppe_iterations_sum = static_cast<PetscInt>(r.ppe_iterations_sum);
+  stats_.ppe_iterations_max = static_cast<PetscInt>(r.ppe_iterations_max);
+  stats_.last_ppe_iterations = static_cast<PetscInt>(r.last_ppe_iterations);
+  stats_.max_speed = r.max_speed;
+  restarts_ = static_cast<PetscInt>(r.restarts + 1);
+  last_checkpoint_ = ckpt_.restart;
+  last_checkpoint_step_ = step_;
+  if (wavemaker_ && wavemaker_->position(t_) != r.wavemaker_position)
+    PetscCall(PetscPrintf(comm_, "  WARNING: the paddle position at t = %.9g s is %.17g m, the checkpoint has %.17g m: "
+                                 "the wave options differ from the run that wrote it\n",
+                          t_, wavemaker_->position(t_), r.wavemaker_position));
+
+  // Outputs whose files are not here (a restart into another directory) are not indexed.
+  std::vector<char> present(r.xdmf_steps.size(), 1);
+  if (rank_ == 0) {
+    std::error_code ec;
+    for (std::size_t k = 0; k < present.size(); ++k)
+      present[k] = fs::exists(fs::path(out_.output_dir) / r.xdmf_steps[k].h5_file, ec) ? 1 : 0;
+  }
+  if (!present.empty()) PetscCallMPI(MPI_Bcast(present.data(), static_cast<int>(present.size()), MPI_CHAR, 0, comm_));
+  std::vector<XdmfWriter::Step> steps;
+  for (std::size_t k = 0; k < present.size(); ++k)
+    if (present[k]) steps.push_back(r.xdmf_steps[k]);
+  PetscCall(xdmf_->restore(comm_, std::move(steps)));
+  restarted_ = true;
+  PetscCall(PetscPrintf(comm_, "  restarted from %s: step %" PetscInt_FMT ", t = %.9g s, written on %lld rank(s)%s\n",
+                        ckpt_.restart.c_str(), step_, t_, static_cast<long long>(r.ranks),
+                        same_layout ? ", same decomposition" : ", repartitioned"));
+  PetscFunctionReturn(0);
+}
+
+RunState Simulation::make_run_state() {
+  RunState s;
+  s.step = step_;
+  s.time = t_;
+  s.dt = dt_;
+  s.next_output = next_output_;
+  s.next_probe = next_probe_;
+  s.next_checkpoint = ckpt_schedule_.next_time();
+  s.outputs = stats_.outputs;
+  s.ppe_iterations_sum = stats_.ppe_iterations_sum;
+  s.ppe_iterations_max = stats_.ppe_iterations_max;
+  s.last_ppe_iterations = stats_.last_ppe_iterations;
+  s.max_speed = stats_.max_speed;
+  s.wall_elapsed = MPI_Wtime() - stats_.wall_start;
+  s.restarts = restarts_;
+  s.max_runup = max_runup_;
+  s.max_runup_time = max_runup_time_;
+  s.max_runup_x = max_runup_x_;
+  s.wavemaker_position = wavemaker_ ? wavemaker_->position(t_) : 0.0;
+  s.block_owner = decomp_.owner_map();
+  s.decomposition = decomp_.stats();
+  s.xdmf_steps = xdmf_->steps();
+  if (rank_ == 0) {
+    s.step_log_bytes = series_bytes(step_log_);
+    s.runup_bytes = series_bytes(runup_csv_);
+    s.gauges_bytes = series_bytes(gauge_csv_);
+  }
+  return s;
+}
+
+PetscErrorCode Simulation::write_checkpoint_now() {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(ev_.output, 0, 0, 0, 0));
+  ckpt_schedule_.written(t_);  // first, so that the checkpoint holds the next time, not this one
+  RunState s = make_run_state();
+  // Attributes must be written with the same value on every rank: rank 0's clock and file
+  // sizes are the ones that count.
+  double wall = s.wall_elapsed;
+  std::int64_t bytes[3] = {s.step_log_bytes, s.runup_bytes, s.gauges_bytes};
+  PetscCallMPI(MPI_Bcast(&wall, 1, MPI_DOUBLE, 0, comm_));
+  PetscCallMPI(MPI_Bcast(bytes, 3, MPI_INT64_T, 0, comm_));
+  s.wall_elapsed = wall;
+  s.step_log_bytes = bytes[0];
+  s.runup_bytes = bytes[1];
+  s.gauges_bytes = bytes[2];
+  PetscCall(write_checkpoint(comm_, out_.output_dir, p_, s, options_text_, 2, &last_checkpoint_));
+  last_checkpoint_step_ = step_;
+  PetscCall(PetscLogEventEnd(ev_.output, 0, 0, 0, 0));
+  PetscCall(PetscPrintf(comm_, "  step %" PetscInt_FMT ", t = %.6f s: checkpoint %s\n", step_, t_, last_checkpoint_.c_str()));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::checkpoint_if_due(bool *stop) {
+  PetscFunctionBeginUser;
+  *stop = false;
+  bool signalled = false, due = false;
+  PetscCall(stop_requested_anywhere(comm_, &signalled));
+  PetscCall(ckpt_schedule_.due(comm_, t_, &due));
+  if (!due && !signalled) PetscFunctionReturn(0);
+  PetscCall(PetscLogStagePush(ev_.stage_output));
+  PetscCall(write_checkpoint_now());
+  PetscCall(PetscLogStagePop());
+  if (signalled) {
+    stopped_on_signal_ = true;
+    *stop = true;
+    PetscCall(PetscPrintf(comm_, "  stop requested by a signal: continue with -restart %s (exit status %d)\n",
+                          last_checkpoint_.c_str(), kExitCheckpointedOnSignal));
+  }
+  PetscFunctionReturn(0);
+}
+
+}  // namespace mpsflume
