@@ -17,3 +17,25 @@ add_test(NAME imbalanced_run_is_rebalanced_below_threshold
                  ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(imbalanced_run_is_rebalanced_below_threshold PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}"
                      TIMEOUT 300 PROCESSORS 2 LABELS mpi)
+
+# Checkpoint and restart (restart_check.py describes each mode and its tolerance).
+function(mpsflume_restart_test name mode nprocs)
+  add_test(NAME ${name}
+           COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/restart_check.py --exe ${MPSFLUME_EXE}
+                   --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work --mode ${mode}
+                   --np ${nprocs} ${ARGN})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 300 PROCESSORS 2 LABELS mpi)
+endfunction()
+mpsflume_restart_test(restart_is_bitwise_identical_on_1_rank same 1)
+mpsflume_restart_test(restart_is_bitwise_identical_on_2_ranks same 2)
+mpsflume_restart_test(restart_on_3_ranks_from_2_agrees_within_rank_tolerance ranks 2 --np-restart 3)
+mpsflume_restart_test(sigusr1_checkpoints_exits_75_and_restart_is_identical signal 2)
+mpsflume_restart_test(sigterm_checkpoints_and_reports_status sigterm 2)
+
+# Particle files written on 3 ranks read back on 1 and on 2 (hdf5_roundtrip_mpi.cpp).
+add_executable(hdf5_roundtrip_mpi hdf5_roundtrip_mpi.cpp)
+target_link_libraries(hdf5_roundtrip_mpi PRIVATE mpsflume_core)
+add_test(NAME hdf5_written_on_3_ranks_reads_back_on_1_and_2
+         COMMAND ${MPIEXEC_EXECUTABLE} -n 3 $<TARGET_FILE:hdf5_roundtrip_mpi> ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(hdf5_written_on_3_ranks_reads_back_on_1_and_2 PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}"
+                     TIMEOUT 120 PROCESSORS 2 LABELS mpi)

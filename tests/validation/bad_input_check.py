@@ -21,6 +21,9 @@ bad = [
     (["-courant", "0"], "-courant = 0. is out of range"),
     (["-column_width", "9"], "-column_width = 9. is out of range"),
     (["-re_laplacian", "0.5"], "-re_laplacian = 0.5 is out of range"),
+    (["-checkpoint_interval", "-1"], "-checkpoint_interval = -1. is out of range"),
+    (["-checkpoint_wall_interval", "-5"], "-checkpoint_wall_interval = -5. is out of range"),
+    (["-restart", "/nonexistent/checkpoint_000010.h5"], "-restart /nonexistent/checkpoint_000010.h5: no such checkpoint file"),
 ]
 failures = []
 for opts, expected in bad:
@@ -47,4 +50,18 @@ res = subprocess.run([args.exe, "-options_file_yaml", case, "-output_dir", out, 
 kept = open(marker).read() == "earlier" and sorted(os.listdir(out)) == ["step_000000.h5"]
 run_case.check(res.returncode > 0 and "-output_overwrite" in res.stdout + res.stderr and kept,
                "non-empty -output_dir refused (exit %d) and left untouched: %s" % (res.returncode, kept), failures)
+
+# -restart from a checkpoint elsewhere does not make another run's directory writable.
+ckpt_run = os.path.join(args.workdir, "checkpointing_run")
+if os.path.isdir(ckpt_run):
+    shutil.rmtree(ckpt_run)
+res = subprocess.run([args.exe, "-options_file_yaml", case, "-output_dir", ckpt_run, "-max_steps", "2", "-d0", "0.01",
+                      "-checkpoint_interval", "0.0005", "-output_interval", "0"], capture_output=True, text=True)
+checkpoint = os.path.join(ckpt_run, "checkpoint_000002.h5")
+res = subprocess.run([args.exe, "-options_file_yaml", case, "-output_dir", out, "-max_steps", "3", "-d0", "0.01",
+                      "-restart", checkpoint], capture_output=True, text=True)
+kept = open(marker).read() == "earlier" and sorted(os.listdir(out)) == ["step_000000.h5"]
+run_case.check(os.path.exists(checkpoint) and res.returncode > 0 and "-output_overwrite" in res.stdout + res.stderr
+               and kept, "restart into another run's -output_dir refused (exit %d) and left untouched: %s"
+               % (res.returncode, kept), failures)
 sys.exit(1 if failures else 0)
