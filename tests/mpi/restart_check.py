@@ -16,6 +16,9 @@ Modes (each a CTest of its own):
   signal  SIGUSR1 to mpirun (which forwards it to every rank): exit status 75, a readable
           checkpoint named in summary.json with "status": "checkpointed_on_signal", and the
           run restarted from it equals the uninterrupted run bit for bit.
+  wall    -checkpoint_wall_interval 1 s over a run of a few seconds: checkpoints appear
+          (at steps that depend on the machine's speed, so the last one is whichever) and
+          a restart from the older of the two kept equals the uninterrupted run bit for bit.
   sigterm SIGTERM straight to the ranks (as Slurm's srun does): mpirun exits 75. SIGTERM to
           mpirun: Open MPI forwards it to the ranks but then kills them after
           odls_base_sigkill_timeout and exits 1 itself, so only the checkpoint and the
@@ -43,7 +46,7 @@ ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument("--exe", required=True)
 ap.add_argument("--mpiexec", default="mpiexec")
 ap.add_argument("--workdir", required=True)
-ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "sigterm"])
+ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "wall", "sigterm"])
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--np-restart", type=int, default=3)
 args = ap.parse_args()
@@ -220,6 +223,16 @@ elif args.mode == "signal":
     ref = fresh("uninterrupted")
     run(args.np, ref, ["-max_steps", target])
     compare_exact(final(ref), final(out), "continued after the signal at step %d" % stop_step)
+    compare_records(ref, out)
+elif args.mode == "wall":
+    ref = fresh("uninterrupted")
+    run(args.np, ref, ["-max_steps", 2 * STEPS])
+    out = fresh("checkpointed")
+    run(args.np, out, ["-max_steps", 2 * STEPS, "-checkpoint_wall_interval", 1.0])
+    names = checkpoints(out)
+    check(1 <= len(names) <= 2, "wall-clock checkpoints written, at most two kept: %s" % names)
+    run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
+    compare_exact(final(ref), final(out), "restart from %s" % names[0])
     compare_records(ref, out)
 else:
     out = fresh("ranks_signalled")
