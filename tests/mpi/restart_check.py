@@ -16,7 +16,7 @@ Modes (each a CTest of its own):
   signal  SIGUSR1 to mpirun (which forwards it to every rank): exit status 75, a readable
           checkpoint named in summary.json with "status": "checkpointed_on_signal", and the
           run restarted from it equals the uninterrupted run bit for bit.
-  wall    -checkpoint_wall_interval 1 s over a run of a few seconds: checkpoints appear
+  wall    -checkpoint_wall_interval 0.5 s over a run of a few seconds: checkpoints appear
           (at steps that depend on the machine's speed, so the last one is whichever) and
           a restart from the older of the two kept equals the uninterrupted run bit for bit.
   sigterm SIGTERM straight to the ranks (as Slurm's srun does): mpirun exits 75. SIGTERM to
@@ -228,7 +228,7 @@ elif args.mode == "wall":
     ref = fresh("uninterrupted")
     run(args.np, ref, ["-max_steps", 2 * STEPS])
     out = fresh("checkpointed")
-    run(args.np, out, ["-max_steps", 2 * STEPS, "-checkpoint_wall_interval", 1.0])
+    run(args.np, out, ["-max_steps", 2 * STEPS, "-checkpoint_wall_interval", 0.5])
     names = checkpoints(out)
     check(1 <= len(names) <= 2, "wall-clock checkpoints written, at most two kept: %s" % names)
     run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
