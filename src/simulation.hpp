@@ -41,9 +41,11 @@ class Simulation {
   // Collective. Reads every key (so -help lists them all and unknown keys can be found)
   // and creates the Poisson solver. No particles yet.
   PetscErrorCode read_options(MPI_Comm comm, const std::string &case_name);
-  // Collective. Builds the case, partitions it and prepares the output directory.
+  // Collective. Builds the case, partitions it and prepares the output directory; with
+  // -restart, continues from the checkpoint instead (docs/restart.md).
   PetscErrorCode initialize();
-  // Collective. Time loop to end_time (or max_steps), with output; then the summary.
+  // Collective. Time loop to end_time (or max_steps), with output and checkpoints; then the
+  // summary. Stops early, after a checkpoint, on SIGTERM/SIGUSR1 (see stopped_on_signal()).
   PetscErrorCode run();
 
   // Whether run() stopped early on SIGTERM/SIGUSR1 after writing a checkpoint.
