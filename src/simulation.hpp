@@ -14,6 +14,7 @@
 #include "core/log_events.hpp"
 #include "core/params.hpp"
 #include "core/particles.hpp"
+#include "io/checkpoint.hpp"
 #include "mps/neighbor_grid.hpp"
 #include "mps/operators.hpp"
 #include "parallel/decomposition.hpp"
@@ -41,10 +42,15 @@ class Simulation {
   // Collective. Reads every key (so -help lists them all and unknown keys can be found)
   // and creates the Poisson solver. No particles yet.
   PetscErrorCode read_options(MPI_Comm comm, const std::string &case_name);
-  // Collective. Builds the case, partitions it and prepares the output directory.
+  // Collective. Builds the case, partitions it and prepares the output directory; with
+  // -restart, continues from the checkpoint instead (docs/restart.md).
   PetscErrorCode initialize();
-  // Collective. Time loop to end_time (or max_steps), with output; then the summary.
+  // Collective. Time loop to end_time (or max_steps), with output and checkpoints; then the
+  // summary. Stops early, after a checkpoint, on SIGTERM/SIGUSR1 (see stopped_on_signal()).
   PetscErrorCode run();
+
+  // Whether run() stopped early on SIGTERM/SIGUSR1 after writing a checkpoint.
+  bool stopped_on_signal() const { return stopped_on_signal_; }
 
   const Particles &particles() const { return p_; }
   const MpsConstants &constants() const { return c_; }
@@ -71,6 +77,13 @@ class Simulation {
   PetscErrorCode record_probes();
 
   PetscErrorCode prepare_output_dir();
+  PetscErrorCode open_csv_series(bool continue_series);
+  // Checkpoint and restart (simulation_checkpoint.cpp).
+  PetscErrorCode read_restart_file(Particles &restored, bool *same_layout);
+  PetscErrorCode restore_from_checkpoint(Particles &&restored, bool same_layout);
+  PetscErrorCode checkpoint_if_due(bool *stop);
+  PetscErrorCode write_checkpoint_now();
+  RunState make_run_state();
   PetscErrorCode write_output();
   PetscErrorCode write_step_log();
   PetscErrorCode write_summary();
@@ -122,6 +135,16 @@ class Simulation {
   PetscInt step_ = 0;
   RunStats stats_;
   std::string options_text_;
+
+  CheckpointParams ckpt_;
+  CheckpointSchedule ckpt_schedule_;
+  RunState restart_state_;        // as read from -restart, until run() has used it
+  bool restarted_ = false;
+  bool restart_in_place_ = false; // -restart names a checkpoint in -output_dir itself
+  PetscInt restarts_ = 0;
+  std::string last_checkpoint_;
+  PetscInt last_checkpoint_step_ = -1;
+  bool stopped_on_signal_ = false;
 };
 
 }  // namespace mpsflume

@@ -73,6 +73,8 @@ class BreakerDetector {
   PetscErrorCode observe(MPI_Comm comm, const Particles &p, double t, double paddle_x, BreakerObservation *obs);
 
   const BreakerEvents &events() const { return events_; }
+  // A restart continues the record of the run it continues.
+  void restore(const BreakerEvents &events) { events_ = events; }
   double cell() const { return h_; }
   std::int64_t min_cells() const { return min_cells_; }
 
