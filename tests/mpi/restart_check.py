@@ -19,6 +19,10 @@ Modes (each a CTest of its own):
   wall    -checkpoint_wall_interval 0.5 s over a run of a few seconds: checkpoints appear
           (at steps that depend on the machine's speed, so the last one is whichever) and
           a restart from the older of the two kept equals the uninterrupted run bit for bit.
+  flume   as `same`, on the permeable-slope case (cnoidal piston, layer drag, gauges,
+          runup, breaker detection, wall reflection), coarse: its probe series
+          (gauges.csv, runup.csv, breaker.csv) and the breaker record and wall-reflection
+          count in summary.json must also equal the uninterrupted run's.
   sigterm SIGTERM straight to the ranks (as Slurm's srun does): mpirun exits 75. SIGTERM to
           mpirun: Open MPI forwards it to the ranks but then kills them after
           odls_base_sigkill_timeout and exits 1 itself, so only the checkpoint and the
@@ -46,7 +50,7 @@ ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument("--exe", required=True)
 ap.add_argument("--mpiexec", default="mpiexec")
 ap.add_argument("--workdir", required=True)
-ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "wall", "sigterm"])
+ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "wall", "sigterm", "flume"])
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--np-restart", type=int, default=3)
 args = ap.parse_args()
@@ -60,6 +64,12 @@ CHECKPOINT_INTERVAL = 0.012
 COMMON = ["-options_file_yaml", os.path.join(ROOT, "input", "dam_break.yaml"), "-d0", str(D0), "-end_time", "100",
           "-output_interval", "0.01", "-balance_interval", "5", "-balance_threshold", "1.01", "-ksp_rtol", "1e-12",
           "-log_interval", "10"]
+if args.mode == "flume":
+    D0 = 0.02
+    PRESSURE_SCALE = 1000 * 9.81 * 0.2
+    COMMON = ["-options_file_yaml", os.path.join(ROOT, "input", "slope_permeable.yaml"), "-d0", str(D0),
+              "-end_time", "100", "-output_interval", "0.02", "-probe_interval", "0.005", "-balance_interval", "5",
+              "-balance_threshold", "1.01", "-log_interval", "20", "-wave_ramp_periods", "0.1"]
 failures = []
 
 
@@ -234,6 +244,23 @@ elif args.mode == "wall":
     run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
     compare_exact(final(ref), final(out), "restart from %s" % names[0])
     compare_records(ref, out)
+elif args.mode == "flume":
+    ref = fresh("uninterrupted")
+    run(args.np, ref, ["-max_steps", 2 * STEPS])
+    out = fresh("checkpointed")
+    run(args.np, out, ["-max_steps", STEPS, "-checkpoint_interval", 0.05])
+    names = checkpoints(out)
+    check(len(names) >= 1, "checkpoints written: %s" % names)
+    run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
+    compare_exact(final(ref), final(out), "flume restart from %s on %d rank(s)" % (names[0], args.np))
+    compare_records(ref, out)
+    for name in ("gauges.csv", "runup.csv", "breaker.csv"):
+        with open(os.path.join(ref, name)) as f, open(os.path.join(out, name)) as g:
+            check(f.read() == g.read(), "%s equal to the uninterrupted run's" % name)
+    with open(os.path.join(ref, "summary.json")) as f, open(os.path.join(out, "summary.json")) as g:
+        a, b = json.load(f), json.load(g)
+    check(a["breaker"] == b["breaker"] and a["wall_reflections"] == b["wall_reflections"],
+          "breaker record and wall reflections (%d) as uninterrupted" % b["wall_reflections"])
 else:
     out = fresh("ranks_signalled")
     rc, _ = run_until_signal(out, "term_ranks", 100000)
