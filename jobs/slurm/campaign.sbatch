@@ -4,9 +4,9 @@
 #
 #   cd <repository root>
 #   python3 jobs/campaigns/sweep.py input/slope_permeable.yaml --vary wave_height=0.08,0.10 \
-#       --vary permeable_cd=1.0,1.53 --out campaigns/cd_height          # writes 4 case folders
-#   sbatch --array=0-3 jobs/slurm/campaign.sbatch campaigns/cd_height
-#   MPSFLUME_LOCAL=1 SLURM_ARRAY_TASK_ID=0 bash jobs/slurm/campaign.sbatch campaigns/cd_height   # one task here
+#       --vary permeable_cd=1.0,1.53 --out output/campaigns/cd_height          # writes 4 case folders
+#   sbatch --array=0-3 jobs/slurm/campaign.sbatch output/campaigns/cd_height
+#   MPSFLUME_LOCAL=1 SLURM_ARRAY_TASK_ID=0 bash jobs/slurm/campaign.sbatch output/campaigns/cd_height   # one task here
 #
 # Task i runs line i+1 of <campaign>/cases.txt: the case folder, whose command.sh holds the
 # exact mpsflume command (launcher from MPSFLUME_LAUNCH, default srun here). If the case's
