@@ -16,3 +16,5 @@ find_program(MPSFLUME_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 
 add_subdirectory(validation)
 add_subdirectory(mpi)
+add_subdirectory(jobs)
+add_subdirectory(paraview)

@@ -28,7 +28,8 @@
 #   MPSFLUME_MAX_CHAIN   stop a restart chain after this many jobs (default 50)
 
 mpsflume_log() { echo "[mpsflume-job $(date '+%F %T')] $*"; }
-mpsflume_die() { echo "[mpsflume-job $(date '+%F %T')] ERROR: $*" >&2; exit 1; }
+mpsflume_err() { echo "[mpsflume-job $(date '+%F %T')] ERROR: $*" >&2; }
+mpsflume_die() { mpsflume_err "$*"; exit 1; }
 
 mpsflume_job_init() {
   local here
@@ -162,14 +163,14 @@ mpsflume_outcome() {
     75)
       local newest
       newest="$(mpsflume_newest_checkpoint "$out")"
-      [ -n "$newest" ] || { echo "exit 75 but no checkpoint in $out" >&2; return 1; }
+      [ -n "$newest" ] || { mpsflume_err "exit 75 but no checkpoint in $out; not resubmitting"; return 1; }
       if [ -n "${MPSFLUME_RESTART_FROM:-}" ] && [ "$newest" = "$MPSFLUME_RESTART_FROM" ]; then
-        echo "exit 75 but no newer checkpoint than $newest: the run made no progress" >&2; return 1
+        mpsflume_err "exit 75 but no newer checkpoint than $newest: the run made no progress; not resubmitting"; return 1
       fi
       mpsflume_log "checkpointed to $newest (exit 75): resubmit"
       return 75 ;;
     *)
-      echo "[mpsflume-job $(date '+%F %T')] ERROR: mpsflume failed with exit status $rc; not resubmitting" >&2
+      mpsflume_err "mpsflume failed with exit status $rc; not resubmitting"
       return 1 ;;
   esac
 }

@@ -29,6 +29,7 @@ source "${MPSFLUME_ROOT:-${SLURM_SUBMIT_DIR:-$(dirname "$0")/../..}}/jobs/lib/mp
   { echo "cannot find jobs/lib/mpsflume_job.sh: submit from the repository root or set MPSFLUME_ROOT" >&2; exit 1; }
 mpsflume_job_init
 mpsflume_case_args "$MPSFLUME_OUTPUT_DIR"
+mpsflume_stop_timer "${MPSFLUME_STOP_AFTER:-0}"   # optional own timer (local mode, or no --signal)
 # shellcheck disable=SC2086  # MPSFLUME_LAUNCH is a command with arguments
 mpsflume_launch $MPSFLUME_LAUNCH "$MPSFLUME_EXE" "${MPSFLUME_ARGS[@]}"
 rc=$?

@@ -1,0 +1,6 @@
+# The Slurm/PBS job scripts in local mode, with a stand-in executable (no solver run).
+add_test(NAME job_scripts_chain_restart_and_signals
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/job_scripts_check.py
+                 --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(job_scripts_chain_restart_and_signals PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}"
+                     TIMEOUT 300 PROCESSORS 2 LABELS jobs)
