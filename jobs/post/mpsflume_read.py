@@ -34,6 +34,34 @@ def read_snapshot(path, sort_by_id=True):
     return data
 
 
+def snapshot_times(output_dir):
+    """(time, path) of every snapshot of a run, in time order (reads only the attributes)."""
+    out = []
+    for path in snapshot_files(output_dir):
+        with h5py.File(path, "r") as f:
+            out.append((float(f.attrs["time"]), path))
+    return out
+
+
+def pick_snapshot(path_or_dir, time=None, step=None):
+    """A snapshot file: PATH itself if it is a file; else, in the output folder PATH, the one of
+    step STEP, the one nearest simulated time TIME, or the last one."""
+    if os.path.isfile(path_or_dir):
+        return path_or_dir
+    if step is not None:
+        path = os.path.join(path_or_dir, "step_%06d.h5" % step)
+        if not os.path.isfile(path):
+            raise FileNotFoundError(path)
+        return path
+    files = snapshot_files(path_or_dir)
+    if not files:
+        raise FileNotFoundError("no step_*.h5 in %s" % path_or_dir)
+    if time is None:
+        return files[-1]
+    times = snapshot_times(path_or_dir)
+    return min(times, key=lambda tp: abs(tp[0] - time))[1]
+
+
 def read_summary(output_dir):
     with open(os.path.join(output_dir, "summary.json")) as f:
         return json.load(f)
@@ -47,3 +75,8 @@ def read_csv(path):
     rows = np.array([[float(v) for v in line.strip().split(",")] for line in lines[1:] if line.strip()])
     rows = rows.reshape(-1, len(header))
     return {name: rows[:, k] for k, name in enumerate(header)}
+
+
+def read_step_log(output_dir):
+    """step_log.csv: step, time, dt, ppe_iterations, max_velocity, particles, wall_time."""
+    return read_csv(os.path.join(output_dir, "step_log.csv"))
