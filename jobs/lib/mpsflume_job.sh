@@ -19,7 +19,9 @@
 #   MPSFLUME_OUTPUT_DIR  -output_dir (default: output/<case name>)
 #   MPSFLUME_OPTS        extra mpsflume options, one string (e.g. "-d0 0.005 -end_time 6")
 #   MPSFLUME_OVERWRITE   1: a fresh start may replace an earlier run's output (-output_overwrite)
-#   MPSFLUME_CHECKPOINT_WALL  -checkpoint_wall_interval in wall seconds (default 1800; 0: off)
+#   MPSFLUME_CHECKPOINT_WALL  -checkpoint_wall_interval in wall seconds (default 1800; 0: off;
+#                        set 0 for an executable built without the checkpoint keys, which
+#                        would stop at the unknown key)
 #   MPSFLUME_LAUNCH      launcher and its arguments (default: srun under Slurm, mpirun
 #                        elsewhere; "mpirun -n $MPSFLUME_NP" in local mode)
 #   MPSFLUME_LOCAL       1: run on this machine without a scheduler (dry run of the job

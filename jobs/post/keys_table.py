@@ -52,6 +52,8 @@ def default_of(m):
     val = val.replace("now ", "")
     if re.fullmatch(r"[0-9.]+e-3\d\d", val):  # an array option with no default
         val = "(none)"
+    if m.group("key") == "output_dir":  # depends on the case file's name
+        val = "output/<case name>"
     return val
 
 
