@@ -87,10 +87,10 @@ def plot(rows, path, title, strong):
         a1.plot(ranks, [r["efficiency"] for r in rows], "o-", label="weak efficiency t1 / tN")
         a1.axhline(1.0, color="k", ls=":", label="ideal")
         a1.set_ylabel("efficiency")
-    bw = [r["bw_ratio"] for r in rows]
+    bw = [r["bw_ratio"] if strong else r["bw_per_rank"] for r in rows]
     if any(np.isfinite(bw)):
-        a1.plot(ranks, bw if strong else [1.0 / b * b for b in bw], "s--", color="tab:red",
-                label="STREAM ceiling BW(N)/BW(1)" if strong else "_")
+        a1.plot(ranks, bw, "s--", color="tab:red",
+                label="STREAM ceiling BW(N)/BW(1)" if strong else "STREAM BW(N)/(N BW(1))")
     a1.set_xlabel("ranks")
     a1.legend(fontsize=7)
     a1.grid(alpha=0.3)
