@@ -111,8 +111,17 @@ mpsflume_launch() {
     if [ "$rc" -gt 128 ] && [ "$MPSFLUME_FORWARDED" = 1 ]; then MPSFLUME_FORWARDED=2; continue; fi
     break
   done
-  trap - USR1 TERM INT
-  [ -n "${MPSFLUME_TIMER:-}" ] && kill "$MPSFLUME_TIMER" 2>/dev/null
+  # Stop our timer before giving up the traps, and keep a harmless USR1 trap: an early-stop
+  # signal that comes after the run ended (the scheduler's, or the timer's in flight) must not
+  # kill this shell before it has acted on the exit status. (A trap, unlike an ignored signal,
+  # is reset by exec, so a rerun of the script in local mode can trap USR1 again.)
+  if [ -n "${MPSFLUME_TIMER:-}" ]; then
+    kill "$MPSFLUME_TIMER" 2>/dev/null
+    wait "$MPSFLUME_TIMER" 2>/dev/null
+    MPSFLUME_TIMER=""
+  fi
+  trap 'mpsflume_log "SIGUSR1 after the run ended: nothing to do"' USR1
+  trap - TERM INT
   MPSFLUME_CHILD=""
   return "$rc"
 }

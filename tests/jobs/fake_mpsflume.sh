@@ -4,6 +4,8 @@
 # 0.05 s; on SIGUSR1 or SIGTERM writes <output_dir>/checkpoint_NNNNNN.h5 and exits 75; at the
 # end writes summary.json with "status": "completed" and exits 0. FAKE_FAIL=CODE exits CODE at
 # once. Rank 0 appends its arguments to <output_dir>/invocations.txt.
+stop=0
+trap 'stop=1' USR1 TERM
 out=output; restart=""; steps="${FAKE_STEPS:-20}"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -23,8 +25,6 @@ if [ -n "$restart" ]; then
   [ -f "$restart" ] || { echo "fake: no such checkpoint $restart" >&2; exit 2; }
   step=$(basename "$restart" .h5); step=$((10#${step#checkpoint_}))
 fi
-stop=0
-trap 'stop=1' USR1 TERM
 while [ "$step" -lt "$steps" ]; do
   if [ "$stop" = 1 ]; then
     [ "$rank" = 0 ] && printf 'fake checkpoint\n' > "$out/checkpoint_$(printf %06d "$step").h5"

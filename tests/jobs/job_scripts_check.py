@@ -2,6 +2,8 @@
 executable (fake_mpsflume.sh) that has mpsflume's restart interface.
 
 - every script in jobs/slurm, jobs/pbs and jobs/lib parses (bash -n);
+- (the early-stop timer is 2 s: long enough for mpirun to start the stand-in on a busy machine;
+  a signal before any step would rightly end the chain as "no progress")
 - chain.sbatch and chain.pbs: the early stop signal reaches every rank through mpirun, the
   run checkpoints and exits 75, the script "resubmits" (reruns) itself with -restart and the
   newest checkpoint, and the chain stops when the run exits 0 with status "completed";
@@ -50,8 +52,8 @@ def invocations(out):
 def check_chain(script, work, np_):
     out = os.path.join(work, os.path.basename(script).replace(".", "_"))
     shutil.rmtree(out, ignore_errors=True)
-    rc, log = run_script(script, {"MPSFLUME_OUTPUT_DIR": out, "MPSFLUME_STOP_AFTER": "1", "MPSFLUME_NP": str(np_),
-                                  "FAKE_STEPS": "35", "MPSFLUME_CASE": "input/dam_break.yaml"})
+    rc, log = run_script(script, {"MPSFLUME_OUTPUT_DIR": out, "MPSFLUME_STOP_AFTER": "2", "MPSFLUME_NP": str(np_),
+                                  "FAKE_STEPS": "50", "MPSFLUME_CASE": "input/dam_break.yaml"})
     lines = [l for l in invocations(out) if l]
     starts = [l for l in lines if l.startswith("restart=")]
     signals = [l for l in lines if l.startswith("signal at step")]
@@ -124,7 +126,7 @@ def check_campaign(work):
         out = os.path.join(camp, name, "output")
         shutil.rmtree(out, ignore_errors=True)
         rc, log = run_script(script, {index_var: index, "MPSFLUME_CAMPAIGN": camp, "MPSFLUME_NP": "2",
-                                      "MPSFLUME_STOP_AFTER": "1", "FAKE_STEPS": "30"}, args)
+                                      "MPSFLUME_STOP_AFTER": "2", "FAKE_STEPS": "45"}, args)
         starts = [l for l in invocations(out) if l.startswith("restart=")]
         check(rc == 0 and len(starts) >= 2 and starts[0] == "restart=none" and starts[1].startswith("restart=" + out),
               "%s: point %s (%s) checkpointed, restarted from its checkpoint and completed (%d jobs)" % (
