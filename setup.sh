@@ -21,8 +21,7 @@ if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_RO
 # About 3000 steps of 6000 particles: about 5 minutes on 2 cores.
 if ! mpirun -n "$(nproc)" build/mpsflume -options_file_yaml input/slope_permeable.yaml -d0 0.01 -end_time 3 \
     -output_dir output/slope_permeable -output_overwrite; then
-  echo "setup.sh: the build is fine, but the permeable-slope run stopped early (the slope cases are not" >&2
-  echo "validated yet and can lose a particle through the bed; see docs/validation.md)" >&2
+  echo "setup.sh: the build is fine, but the permeable-slope run failed; its message is above" >&2
   exit 1
 fi
 echo "Output in output/slope_permeable; plot it with e.g."
