@@ -705,6 +705,10 @@ PetscErrorCode Simulation::write_summary() {
                          {"max_splash_particles", be.max_splash_particles}, {"max_splash_time", be.max_splash_time}};
     if (be.jet) br["jet_emission"] = {{"time", be.jet_time}, {"x", be.jet_x}, {"y", be.jet_y}};
     if (be.first_jet) br["first_overhang"] = {{"time", be.first_jet_time}, {"x", be.first_jet_x}, {"y", be.first_jet_y}};
+    nlohmann::json overhangs = nlohmann::json::array();
+    for (std::size_t k = 0; k < be.overhang_time.size(); ++k)
+      overhangs.push_back({{"time", be.overhang_time[k]}, {"x", be.overhang_x[k]}, {"y", be.overhang_y[k]}});
+    br["overhangs"] = overhangs;
     if (be.touchdown) br["jet_touchdown"] = {{"time", be.touchdown_time}, {"x", be.touchdown_x}, {"y", be.touchdown_y}};
     j["breaker"] = br;
     j["wall_reflections"] = reflections;

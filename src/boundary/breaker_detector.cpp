@@ -204,6 +204,11 @@ PetscErrorCode BreakerDetector::observe(MPI_Comm comm, const Particles &p, doubl
       events_.jet_time = t;
       events_.jet_x = o.tip_x;
       events_.jet_y = o.tip_y;
+      if (events_.overhang_time.size() < BreakerEvents::kMaxOverhangs) {
+        events_.overhang_time.push_back(t);
+        events_.overhang_x.push_back(o.tip_x);
+        events_.overhang_y.push_back(o.tip_y);
+      }
       if (!events_.first_jet) {
         events_.first_jet = true;
         events_.first_jet_time = t;

@@ -60,6 +60,10 @@ struct BreakerEvents {
   double touchdown_time = 0.0, touchdown_x = 0.0, touchdown_y = 0.0;
   std::int64_t max_splash_particles = 0;
   double max_splash_time = 0.0;
+  // Every jet candidate in order (the first kMaxOverhangs): when and where an overhang
+  // of at least min_cells appeared with no live candidate before it.
+  static constexpr std::size_t kMaxOverhangs = 32;
+  std::vector<double> overhang_time, overhang_x, overhang_y;
 };
 
 class BreakerDetector {

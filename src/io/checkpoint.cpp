@@ -76,6 +76,9 @@ H5State to_h5(const RunState &s) {
              {"imbalance", s.decomposition.imbalance}};
   h.int_arrays["block_owner"].assign(s.block_owner.begin(), s.block_owner.end());
   h.int_arrays["rank_rows"] = s.rank_rows;
+  h.real_arrays["breaker_overhang_time"] = s.breaker.overhang_time;
+  h.real_arrays["breaker_overhang_x"] = s.breaker.overhang_x;
+  h.real_arrays["breaker_overhang_y"] = s.breaker.overhang_y;
   auto &rb_step = h.int_arrays["rebalance_step"];
   auto &rb_moved = h.int_arrays["rebalance_moved"];
   auto &rb_before = h.real_arrays["rebalance_imbalance_before"];
@@ -153,6 +156,9 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   std::vector<double> rb_before, rb_after, out_time;
   PetscCall(lookup(h.int_arrays, "block_owner", path, &owner));
   PetscCall(lookup(h.int_arrays, "rank_rows", path, &s.rank_rows));
+  PetscCall(lookup(h.real_arrays, "breaker_overhang_time", path, &s.breaker.overhang_time));
+  PetscCall(lookup(h.real_arrays, "breaker_overhang_x", path, &s.breaker.overhang_x));
+  PetscCall(lookup(h.real_arrays, "breaker_overhang_y", path, &s.breaker.overhang_y));
   PetscCall(lookup(h.int_arrays, "rebalance_step", path, &rb_step));
   PetscCall(lookup(h.int_arrays, "rebalance_moved", path, &rb_moved));
   PetscCall(lookup(h.real_arrays, "rebalance_imbalance_before", path, &rb_before));

@@ -21,7 +21,7 @@ import run_case
 from mpsflume_read import read_snapshot, snapshot_files
 
 args = run_case.parse_args(__doc__)
-d0, length, t_end = 0.01, 3.6, 4.2
+d0, length, t_end = 0.01, 3.6, 4.05
 x1, x2 = 0.6, 1.8
 out = run_case.run(args, "cnoidal_uniform.yaml",
                    ["-d0", d0, "-flume_length", length, "-end_time", t_end, "-gauge_x", "%g,%g" % (x1, x2),
@@ -40,11 +40,11 @@ t = g["time"]
 eta1, eta2 = g[g.dtype.names[1]], g[g.dtype.names[2]]
 
 # Fully ramped waves: the ramp lasts one period, and the first full wave reaches a gauge
-# at x after about x / C + T; one more period lets the front's transient pass. Whole
+# at x after about x / C + T; half a period more lets the ramp's smoothing pass. Whole
 # periods are taken, ending at t_end (reflections from the 3.6 m end wall return to x2
 # only after (2 length - x2) / C = 4.5 s).
 def window(x):
-    start = x / C + 2.0 * T
+    start = x / C + 1.5 * T
     n = int((t_end - start) / T)
     return start, n
 
