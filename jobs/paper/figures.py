@@ -1,0 +1,218 @@
+"""The paper's figures from the runs of jobs/paper/run_cases.sh.
+
+  fig2_snapshots.png    particles of both slopes at t_jet + 0.15 ... 1.5 s (Fig. 2), with
+                        t_jet the jet emission the breaker detector reported (summary.json)
+  fig3_vectors_impermeable.png, fig4_vectors_permeable.png
+                        velocity vectors at the same times (Figs. 3 and 4)
+  fig5_cnoidal.png      uniform-depth cnoidal wave: gauges against first-order theory (Fig. 5)
+  runup.png             shoreline elevation of both slopes on one plot
+  numbers.json          the measured quantities quoted in docs/validation.md
+
+Usage: figures.py RUNS_DIR OUT_DIR  (RUNS_DIR holds slope_impermeable/, slope_permeable/
+and cnoidal_uniform/ as written by run_cases.sh; a missing one is skipped).
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.special import ellipj, ellipk  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "post"))
+from mpsflume_read import read_csv, read_snapshot, read_summary, snapshot_times  # noqa: E402
+
+TIMES = [0.15, 0.25, 0.35, 0.55, 0.7, 1.1, 1.3, 1.5]  # after jet emission, as in the paper
+
+
+def jet_time(summary):
+    """The jet emission of the first plunging breaker, else the first overhang on the slope."""
+    b = summary["breaker"]
+    if b.get("plunging"):
+        return b["jet_emission"]["time"], "jet emission"
+    f = summary["flume"]
+    x_toe = f["x_toe"]
+    for o in b.get("overhangs", []):
+        if o["x"] > x_toe and o["time"] > 1.0:
+            return o["time"], "first overhang on the slope (no touchdown seen)"
+    return None, "no breaker detected"
+
+
+def nearest(times, t):
+    return min(times, key=lambda tp: abs(tp[0] - t))
+
+
+def window(summary, t0):
+    f = summary["flume"]
+    x_shore = f["x_toe"] + f["still_water_depth"] / f["slope"]
+    return x_shore - 1.2, x_shore + 1.0, f
+
+
+def draw_bed(ax, f, x0, x1, layer):
+    x = np.linspace(x0, x1, 200)
+    bed = np.where(x <= f["x_toe"], 0.0, f["slope"] * (x - f["x_toe"]))
+    ax.fill_between(x, bed - 0.2, bed, color="0.75", lw=0)
+    if layer > 0:
+        drop = layer * math.sqrt(1 + f["slope"] ** 2)
+        top = np.where(x >= f["x_toe"], bed, np.nan)
+        ax.fill_between(x, top - drop, top, color="tan", alpha=0.6, lw=0)
+
+
+def snapshots(runs, out, numbers):
+    fig, axes = plt.subplots(len(TIMES), 2, figsize=(12, 1.7 * len(TIMES)), sharex="col", sharey=True)
+    for col, name in enumerate(["impermeable", "permeable"]):
+        d = os.path.join(runs, "slope_" + name)
+        if not os.path.isdir(d):
+            continue
+        s = read_summary(d)
+        t0, how = jet_time(s)
+        numbers[name]["time_origin"] = {"time": t0, "from": how}
+        if t0 is None:
+            continue
+        times = snapshot_times(d)
+        x0, x1, f = window(s, t0)
+        layer = f.get("permeable_thickness", 0.0)
+        for row, tau in enumerate(TIMES):
+            ax = axes[row, col]
+            t, path = nearest(times, t0 + tau)
+            data = read_snapshot(path)
+            pos, vel, kind = data["position"], data["velocity"], data["kind"]
+            m = (kind == 0) & (pos[:, 0] > x0) & (pos[:, 0] < x1)
+            draw_bed(ax, f, x0, x1, layer)
+            sp = np.hypot(vel[m, 0], vel[m, 1])
+            ax.scatter(pos[m, 0], pos[m, 1], s=0.4, c=sp, cmap="viridis", vmin=0, vmax=2.0, lw=0)
+            ax.set_xlim(x0, x1)
+            ax.set_ylim(0.05, 0.40)
+            ax.set_aspect("equal")
+            ax.text(0.01, 0.85, "t = %.2f s (%.2f s after the jet)" % (t, t - t0), transform=ax.transAxes, fontsize=7)
+        axes[0, col].set_title("%s slope (t_jet = %.3f s: %s)" % (name, t0, how), fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig2_snapshots.png"), dpi=110)
+    plt.close(fig)
+
+
+def vectors(runs, out, numbers):
+    for name, fig_name in (("impermeable", "fig3_vectors_impermeable.png"), ("permeable", "fig4_vectors_permeable.png")):
+        d = os.path.join(runs, "slope_" + name)
+        if not os.path.isdir(d):
+            continue
+        s = read_summary(d)
+        t0 = numbers[name].get("time_origin", {}).get("time")
+        if t0 is None:
+            continue
+        times = snapshot_times(d)
+        x0, x1, f = window(s, t0)
+        layer = f.get("permeable_thickness", 0.0)
+        fig, axes = plt.subplots(len(TIMES), 1, figsize=(9, 1.6 * len(TIMES)), sharex=True)
+        for ax, tau in zip(axes, TIMES):
+            t, path = nearest(times, t0 + tau)
+            data = read_snapshot(path)
+            pos, vel, kind = data["position"], data["velocity"], data["kind"]
+            m = (kind == 0) & (pos[:, 0] > x0) & (pos[:, 0] < x1)
+            idx = np.nonzero(m)[0][::2]  # every other particle keeps the arrows legible
+            draw_bed(ax, f, x0, x1, layer)
+            ax.quiver(pos[idx, 0], pos[idx, 1], vel[idx, 0], vel[idx, 1], angles="xy", scale_units="xy", scale=12,
+                      width=0.0012)
+            ax.set_xlim(x0, x1)
+            ax.set_ylim(0.05, 0.40)
+            ax.set_aspect("equal")
+            ax.text(0.01, 0.85, "t = %.2f s (%.2f s after the jet); arrow of 1 m/s = %.3f m" % (t, t - t0, 1 / 12),
+                    transform=ax.transAxes, fontsize=7)
+        axes[0].set_title("velocity vectors, %s slope" % name, fontsize=9)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, fig_name), dpi=110)
+        plt.close(fig)
+
+
+def runup(runs, out, numbers):
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for name in ("impermeable", "permeable"):
+        d = os.path.join(runs, "slope_" + name)
+        if not os.path.isdir(d):
+            continue
+        r = read_csv(os.path.join(d, "runup.csv"))
+        ax.plot(r["time"], r["runup"], label=name)
+        s = read_summary(d)
+        numbers[name]["max_runup"] = s.get("max_runup")
+        numbers[name]["breaker"] = s.get("breaker")
+        numbers[name]["wall_reflections"] = s.get("wall_reflections")
+        numbers[name]["wall_time"] = s.get("wall_time")
+        numbers[name]["particles"] = s.get("particles")
+        numbers[name]["steps"] = s.get("steps")
+    H0, T, g, slope = 0.118, 1.5, 9.81, 0.1
+    xi0 = slope / math.sqrt(H0 / (g * T * T / (2 * math.pi)))
+    numbers["hunt_runup"] = xi0 * H0
+    numbers["iribarren"] = xi0
+    ax.axhline(xi0 * H0, color="k", ls="--", lw=0.8, label="Hunt: R = xi0 H0 = %.3f m" % (xi0 * H0))
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("shoreline above still water (m)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "runup.png"), dpi=110)
+    plt.close(fig)
+
+
+def cnoidal_eta(th, H, T, x, t):
+    """First-order cnoidal elevation (GUIDE section 7) from the summary's theory numbers."""
+    m = th["m"]
+    K = ellipk(m)
+    L = th["wavelength"]
+    cn = ellipj(2 * K * (x / L - t / T), m)[1]
+    return th["trough_elevation"] + H * cn ** 2
+
+
+def cnoidal(runs, out, numbers):
+    d = os.path.join(runs, "cnoidal_uniform")
+    if not os.path.isdir(d):
+        return
+    s = read_summary(d)
+    th, H, T = s["wave"]["theory"], s["wave"]["height_local"], s["wave"]["period"]
+    g = read_csv(os.path.join(d, "gauges.csv"))
+    names = [k for k in g if k != "time"]
+    fig, axes = plt.subplots(len(names), 1, figsize=(8, 2.2 * len(names)), sharex=True)
+    axes = np.atleast_1d(axes)
+    t = g["time"]
+    res = {}
+    for ax, name in zip(axes, names):
+        x = float(name.replace("eta_x", ""))
+        ax.plot(t, g[name], label="mpsflume")
+        # Theory in phase with the run: its crest passes x at the time of the measured crest
+        # in the last full period, so the shapes are compared, not the start-up delay.
+        sel = t > t[-1] - T
+        tc = t[sel][np.nanargmax(g[name][sel])]
+        phase = tc - x / th["celerity"]
+        tt = np.linspace(max(x / th["celerity"] + T, t[0]), t[-1], 800)
+        ax.plot(tt, cnoidal_eta(th, H, T, x, tt - phase), "--", label="first-order cnoidal theory")
+        ax.set_ylabel("eta at x = %.2f m" % x)
+        ax.grid(alpha=0.3)
+        e = g[name][sel]
+        res[name] = {"height": float(np.nanmax(e) - np.nanmin(e)), "crest": float(np.nanmax(e))}
+    axes[0].legend(fontsize=8)
+    axes[0].set_title("uniform depth h = %.2f m, H = %.4f m, T = %.1f s, L = %.3f m" % (th["depth"], H, T, th["wavelength"]))
+    axes[-1].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig5_cnoidal.png"), dpi=110)
+    plt.close(fig)
+    numbers["cnoidal"] = {"theory": th, "height_local": H, "last_period": res}
+
+
+def main():
+    runs, out = sys.argv[1], sys.argv[2]
+    os.makedirs(out, exist_ok=True)
+    numbers = {"impermeable": {}, "permeable": {}}
+    snapshots(runs, out, numbers)
+    vectors(runs, out, numbers)
+    runup(runs, out, numbers)
+    cnoidal(runs, out, numbers)
+    with open(os.path.join(out, "numbers.json"), "w") as f:
+        json.dump(numbers, f, indent=2)
+    print(json.dumps(numbers, indent=2)[:4000])
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The paper's cases at its resolution (d0 = 0.5 cm), then its figures:
+#   jobs/paper/run_cases.sh [RUNS_DIR] [NP]
+# RUNS_DIR (default output/paper) receives slope_impermeable/, slope_permeable/ and
+# cnoidal_uniform/; the figures and numbers.json go to RUNS_DIR/figures. Each slope run
+# holds about 20 000 particles for 5 s of simulated time: of the order of an hour per case
+# on one core of a laptop-class machine; NP ranks per case (default 1) divide that.
+# Outputs every 0.02 s so the figures can pick times 0.15 ... 1.5 s after the jet.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+RUNS=${1:-output/paper}
+NP=${2:-1}
+EXE=${MPSFLUME_EXE:-build/mpsflume}
+PY=${MPSFLUME_PYTHON:-.venv/bin/python}
+[ -x "$PY" ] || PY=python3
+if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
+mkdir -p "$RUNS"
+for c in slope_impermeable slope_permeable; do
+  mpirun -n "$NP" "$EXE" -options_file_yaml "input/$c.yaml" -end_time 5.0 -output_interval 0.02 \
+    -output_dir "$RUNS/$c" -output_overwrite > "$RUNS/$c.log" 2>&1 &
+done
+mpirun -n "$NP" "$EXE" -options_file_yaml input/cnoidal_uniform.yaml -output_interval 0.05 \
+  -output_dir "$RUNS/cnoidal_uniform" -output_overwrite > "$RUNS/cnoidal_uniform.log" 2>&1
+wait
+"$PY" jobs/paper/figures.py "$RUNS" "$RUNS/figures"
