@@ -6,6 +6,7 @@
                         velocity vectors at the same times (Figs. 3 and 4)
   fig5_cnoidal.png      uniform-depth cnoidal wave: gauges against first-order theory (Fig. 5)
   runup.png             shoreline elevation of both slopes on one plot
+  splash.png            splash particles (outside the water body) after the jet
   numbers.json          the measured quantities quoted in docs/validation.md
 
 Usage: figures.py RUNS_DIR OUT_DIR  (RUNS_DIR holds slope_impermeable/, slope_permeable/
@@ -49,7 +50,7 @@ def nearest(times, t):
 def window(summary, t0):
     f = summary["flume"]
     x_shore = f["x_toe"] + f["still_water_depth"] / f["slope"]
-    return x_shore - 1.2, x_shore + 1.0, f
+    return x_shore - 0.8, x_shore + 0.7, f
 
 
 def draw_bed(ax, f, x0, x1, layer):
@@ -63,7 +64,7 @@ def draw_bed(ax, f, x0, x1, layer):
 
 
 def snapshots(runs, out, numbers):
-    fig, axes = plt.subplots(len(TIMES), 2, figsize=(12, 1.7 * len(TIMES)), sharex="col", sharey=True)
+    fig, axes = plt.subplots(len(TIMES), 2, figsize=(12, 1.05 * len(TIMES)), sharex="col", sharey=True)
     for col, name in enumerate(["impermeable", "permeable"]):
         d = os.path.join(runs, "slope_" + name)
         if not os.path.isdir(d):
@@ -84,14 +85,14 @@ def snapshots(runs, out, numbers):
             m = (kind == 0) & (pos[:, 0] > x0) & (pos[:, 0] < x1)
             draw_bed(ax, f, x0, x1, layer)
             sp = np.hypot(vel[m, 0], vel[m, 1])
-            ax.scatter(pos[m, 0], pos[m, 1], s=0.4, c=sp, cmap="viridis", vmin=0, vmax=2.0, lw=0)
+            ax.scatter(pos[m, 0], pos[m, 1], s=0.8, c=sp, cmap="viridis", vmin=0, vmax=2.0, lw=0)
             ax.set_xlim(x0, x1)
-            ax.set_ylim(0.05, 0.40)
+            ax.set_ylim(0.10, 0.32)
             ax.set_aspect("equal")
             ax.text(0.01, 0.85, "t = %.2f s (%.2f s after the jet)" % (t, t - t0), transform=ax.transAxes, fontsize=7)
         axes[0, col].set_title("%s slope (t_jet = %.3f s: %s)" % (name, t0, how), fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig2_snapshots.png"), dpi=110)
+    fig.savefig(os.path.join(out, "fig2_snapshots.png"), dpi=80)
     plt.close(fig)
 
 
@@ -107,7 +108,7 @@ def vectors(runs, out, numbers):
         times = snapshot_times(d)
         x0, x1, f = window(s, t0)
         layer = f.get("permeable_thickness", 0.0)
-        fig, axes = plt.subplots(len(TIMES), 1, figsize=(9, 1.6 * len(TIMES)), sharex=True)
+        fig, axes = plt.subplots(len(TIMES), 1, figsize=(9, 1.3 * len(TIMES)), sharex=True)
         for ax, tau in zip(axes, TIMES):
             t, path = nearest(times, t0 + tau)
             data = read_snapshot(path)
@@ -118,13 +119,13 @@ def vectors(runs, out, numbers):
             ax.quiver(pos[idx, 0], pos[idx, 1], vel[idx, 0], vel[idx, 1], angles="xy", scale_units="xy", scale=12,
                       width=0.0012)
             ax.set_xlim(x0, x1)
-            ax.set_ylim(0.05, 0.40)
+            ax.set_ylim(0.10, 0.32)
             ax.set_aspect("equal")
             ax.text(0.01, 0.85, "t = %.2f s (%.2f s after the jet); arrow of 1 m/s = %.3f m" % (t, t - t0, 1 / 12),
                     transform=ax.transAxes, fontsize=7)
         axes[0].set_title("velocity vectors, %s slope" % name, fontsize=9)
         fig.tight_layout()
-        fig.savefig(os.path.join(out, fig_name), dpi=110)
+        fig.savefig(os.path.join(out, fig_name), dpi=80)
         plt.close(fig)
 
 
@@ -154,6 +155,57 @@ def runup(runs, out, numbers):
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "runup.png"), dpi=110)
+    plt.close(fig)
+
+
+def observations(runs, out, numbers):
+    """Measured forms of the paper's observations: splash after the touchdown, the water
+    that has entered the initially dry part of the permeable layer, and the first jet's
+    emission and touchdown relative to each other."""
+    fig, ax = plt.subplots(figsize=(8, 3.2))
+    for name in ("impermeable", "permeable"):
+        d = os.path.join(runs, "slope_" + name)
+        t0 = numbers[name].get("time_origin", {}).get("time")
+        if not os.path.isdir(d) or t0 is None:
+            continue
+        b = read_csv(os.path.join(d, "breaker.csv"))
+        tau = b["time"] - t0
+        ax.plot(tau, b["splash_particles"], label=name)
+        sel = (tau >= 0.25) & (tau <= 0.5)
+        s = read_summary(d)
+        br = s["breaker"]
+        obs = {"splash_max_0.25_to_0.5_s": float(b["splash_particles"][sel].max()) if sel.any() else None}
+        if br.get("plunging"):
+            obs["touchdown_after_emission_s"] = br["jet_touchdown"]["time"] - br["jet_emission"]["time"]
+            obs["touchdown_x"] = br["jet_touchdown"]["x"]
+            obs["emission_x"] = br["jet_emission"]["x"]
+            f = s["flume"]
+            obs["depth_at_emission"] = f["still_water_depth"] - f["slope"] * (br["jet_emission"]["x"] - f["x_toe"])
+        f = s["flume"]
+        thickness = f.get("permeable_thickness", 0.0)
+        if thickness > 0:
+            x_shore = f["x_toe"] + f["still_water_depth"] / f["slope"]
+            drop = thickness * math.sqrt(1 + f["slope"] ** 2)
+            series = []
+            for t, path in snapshot_times(d):
+                if t < t0 - 0.2 or t > t0 + 1.6:
+                    continue
+                data = read_snapshot(path)
+                x, y = data["position"][:, 0], data["position"][:, 1]
+                top = f["slope"] * (x - f["x_toe"])
+                # Pores above the still-water level started dry.
+                inside = (data["kind"] == 0) & (x > x_shore) & (y < top) & (y >= top - drop) & \
+                    (y > f["still_water_depth"])
+                series.append((t - t0, int(inside.sum())))
+            obs["particles_in_the_initially_dry_layer"] = series[::10]
+        numbers[name]["observations"] = obs
+    ax.set_xlabel("time after jet emission (s)")
+    ax.set_ylabel("splash particles")
+    ax.set_xlim(-0.2, 1.6)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "splash.png"), dpi=110)
     plt.close(fig)
 
 
@@ -208,6 +260,7 @@ def main():
     snapshots(runs, out, numbers)
     vectors(runs, out, numbers)
     runup(runs, out, numbers)
+    observations(runs, out, numbers)
     cnoidal(runs, out, numbers)
     with open(os.path.join(out, "numbers.json"), "w") as f:
         json.dump(numbers, f, indent=2)
