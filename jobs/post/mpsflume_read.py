@@ -11,7 +11,9 @@ import h5py
 import numpy as np
 
 KIND_NAMES = {0: "fluid", 1: "wall", 2: "dummy", 3: "wavemaker wall", 4: "wavemaker dummy"}
-FIELDS = ("position", "velocity", "pressure", "number_density", "kind", "free_surface", "permeable", "id")
+# owner_rank (the writing rank) is absent from files written before it was added.
+FIELDS = ("position", "velocity", "pressure", "number_density", "kind", "free_surface", "permeable", "id",
+          "owner_rank")
 
 
 def snapshot_files(output_dir):

@@ -134,7 +134,7 @@ PetscErrorCode select_rows(hid_t file_space, hid_t mem_space, const hsize_t *sta
 }
 
 PetscErrorCode write_field(hid_t group, hid_t dxpl, const OutputField &f, const Particles &p,
-                           std::int64_t first, std::int64_t n_global,
+                           int rank, std::int64_t first, std::int64_t n_global,
                            std::vector<unsigned char> &buffer) {
   PetscFunctionBeginUser;
   const int ndims = f.components > 1 ? 2 : 1;
@@ -162,7 +162,7 @@ PetscErrorCode write_field(hid_t group, hid_t dxpl, const OutputField &f, const 
   if (n_global > 0) {
     // Never hand HDF5 a null buffer, even for an empty selection.
     buffer.resize(std::max<std::size_t>(1, rows * comps * field_type_size(f.type)));
-    f.pack(p, p.n_owned, buffer.data());
+    f.pack(p, p.n_owned, rank, buffer.data());
     H5Call(H5Dwrite(dset.id, memory_type(f.type), mem_space.id, file_space.id, dxpl,
                     buffer.data()));
   }
@@ -244,7 +244,7 @@ PetscErrorCode write_file(MPI_Comm comm, const std::string &file_name, const Par
   PetscCall(create_collective_dxpl(dxpl));
   std::vector<unsigned char> buffer;
   for (const OutputField &f : output_fields())
-    PetscCall(write_field(group.id, dxpl.id, f, p, first, n_global, buffer));
+    PetscCall(write_field(group.id, dxpl.id, f, p, rank, first, n_global, buffer));
   if (state) PetscCall(write_state(file.id, dxpl.id, *state, rank));
 
   PetscCall(dxpl.close());
@@ -354,6 +354,7 @@ PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, st
 
   std::vector<unsigned char> buffer;
   for (const OutputField &f : fields) {
+    if (!f.unpack) continue;  // derived at write time (owner_rank); older files lack it
     H5Handle dset(H5Dclose), file_space(H5Sclose);
     std::int64_t rows = 0;
     PetscCall(open_field(group.id, f, dset, file_space, rows));

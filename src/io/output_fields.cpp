@@ -37,7 +37,7 @@ struct Components {
   static constexpr std::size_t count = sizeof...(Members);
 
   // memcpy because the I/O buffer is raw bytes; the compiler turns it into plain moves.
-  static void pack(const Particles &p, std::size_t n, void *out) {
+  static void pack(const Particles &p, std::size_t n, int /*rank*/, void *out) {
     auto *dst = static_cast<unsigned char *>(out);
     for (std::size_t i = 0; i < n; ++i) {
       std::size_t c = 0;
@@ -62,6 +62,14 @@ OutputField make_field(const char *name, FieldRole role, const char *unit,
                      description, &C::pack, &C::unpack};
 }
 
+// owner_rank: the rank that held the particle when the file was written. Not state: a
+// reader (restart) gets its owners from the decomposition, not from the file.
+void pack_owner_rank(const Particles & /*p*/, std::size_t n, int rank, void *out) {
+  const std::int32_t value = rank;
+  auto *dst = static_cast<unsigned char *>(out);
+  for (std::size_t i = 0; i < n; ++i) std::memcpy(dst + i * sizeof value, &value, sizeof value);
+}
+
 }  // namespace
 
 const std::vector<OutputField> &output_fields() {
@@ -82,6 +90,9 @@ const std::vector<OutputField> &output_fields() {
                                         "1 where the particle is flagged permeable, else 0"),
       make_field<&Particles::id>("id", FieldRole::kAttribute, "",
                                  "stable global particle id (file order is not id order)"),
+      OutputField{"owner_rank", FieldType::kInt32, 1, FieldRole::kAttribute, "",
+                  "MPI rank that owned the particle when the file was written (not read back)",
+                  &pack_owner_rank, nullptr},
   };
   return fields;
 }

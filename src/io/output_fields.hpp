@@ -35,9 +35,12 @@ struct OutputField {
   const char *unit;         // "1" for dimensionless numbers, "" for labels and flags
   const char *description;
   // Interleaves entries [0, count) of the field's Particles arrays into `out`, which holds
-  // count * components elements of `type` (no alignment required).
-  void (*pack)(const Particles &p, std::size_t count, void *out);
+  // count * components elements of `type` (no alignment required). `rank` is the writing
+  // rank in the communicator of the write (the owner of these particles).
+  void (*pack)(const Particles &p, std::size_t count, int rank, void *out);
   // Inverse of pack; the Particles arrays must already hold at least `count` entries.
+  // Null for a field derived at write time and not part of the particle state (owner_rank):
+  // readers skip it, so files written before it existed still read back.
   void (*unpack)(const void *in, std::size_t count, Particles &p);
 };
 

@@ -41,3 +41,18 @@ add_test(NAME hdf5_written_on_3_ranks_reads_back_on_1_and_2
          COMMAND ${MPIEXEC_EXECUTABLE} -n 3 $<TARGET_FILE:hdf5_roundtrip_mpi> ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(hdf5_written_on_3_ranks_reads_back_on_1_and_2 PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}"
                      TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+
+# Ghost exchange on 4 ranks against a 1-rank reference run on rank 0 (halo_check.cpp):
+# neighbour lists equal by id and order, operator values bitwise equal, ghosts bitwise equal
+# to their owners. The two variants skip one ghost refresh and must see the mismatch.
+add_executable(halo_check halo_check.cpp)
+target_link_libraries(halo_check PRIVATE mpsflume_core)
+add_test(NAME halo_exchange_on_4_ranks_matches_1_rank_bitwise
+         COMMAND ${MPIEXEC_EXECUTABLE} -n 4 $<TARGET_FILE:halo_check>)
+add_test(NAME halo_check_detects_a_skipped_position_refresh
+         COMMAND ${MPIEXEC_EXECUTABLE} -n 4 $<TARGET_FILE:halo_check> -skip_refresh position -expect_mismatch)
+add_test(NAME halo_check_detects_a_skipped_pressure_refresh
+         COMMAND ${MPIEXEC_EXECUTABLE} -n 4 $<TARGET_FILE:halo_check> -skip_refresh pressure -expect_mismatch)
+set_tests_properties(halo_exchange_on_4_ranks_matches_1_rank_bitwise halo_check_detects_a_skipped_position_refresh
+                     halo_check_detects_a_skipped_pressure_refresh
+                     PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 PROCESSORS 2 LABELS mpi)

@@ -14,7 +14,7 @@ import sys
 from paraview import servermanager
 from paraview.simple import OpenDataFile, XDMFReader  # noqa: F401  (XDMFReader: the Xdmf2 reader)
 
-ARRAYS = ("velocity", "pressure", "number_density", "kind", "free_surface", "permeable", "id")
+ARRAYS = ("velocity", "pressure", "number_density", "kind", "free_surface", "permeable", "id", "owner_rank")
 
 
 def main():

@@ -233,6 +233,7 @@ TEST(Hdf5Particles, FileLayoutMatchesOutputContract) {
       {"free_surface", H5T_INTEGER, 1, H5T_SGN_NONE, 1, nullptr},
       {"permeable", H5T_INTEGER, 1, H5T_SGN_NONE, 1, nullptr},
       {"id", H5T_INTEGER, 8, H5T_SGN_2, 1, nullptr},
+      {"owner_rank", H5T_INTEGER, 4, H5T_SGN_2, 1, nullptr},
   };
   EXPECT_EQ(output_fields().size(), sizeof contract / sizeof contract[0]);
 
@@ -435,6 +436,7 @@ TEST(XdmfWriter, DocumentListsEveryAddedOutputAsUniformGrid) {
   EXPECT_NE(doc.find("NumberType=\"UChar\" Precision=\"1\" Format=\"HDF\">"
                      "particles_000000.h5:/particles/free_surface<"),
             std::string::npos);
+  EXPECT_NE(doc.find("Name=\"owner_rank\" AttributeType=\"Scalar\""), std::string::npos);
   std::remove(xdmf.path().c_str());
 }
 
@@ -445,6 +447,36 @@ TEST(XdmfWriter, AddIntoMissingDirectoryReturnsErrorAndForgetsTheStep) {
   EXPECT_NE(ierr, 0);
   EXPECT_EQ(xdmf.size(), 0u);
   EXPECT_FALSE(file_exists(xdmf.path()));
+}
+
+// owner_rank is the writer's rank on every row (0 here: the unit tests run on one rank), and
+// it is derived, not state: a file without it (written before it existed) still reads back.
+TEST(Hdf5Particles, OwnerRankIsTheWritersRankAndOptionalOnRead) {
+  const std::string path = temp_path("owner.h5");
+  const std::size_t n = 13;
+  const Particles written = make_particles(n);
+  ASSERT_EQ(write_particles_h5(PETSC_COMM_WORLD, path, written, 1.0, 3, 0.01, "opts"), 0);
+  {
+    const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    ASSERT_GE(file, 0);
+    const hid_t dset = H5Dopen2(file, "/particles/owner_rank", H5P_DEFAULT);
+    ASSERT_GE(dset, 0);
+    std::vector<std::int32_t> owner(n, -1);
+    ASSERT_GE(H5Dread(dset, H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, owner.data()), 0);
+    for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(owner[i], 0) << i;
+    H5Dclose(dset);
+    ASSERT_GE(H5Ldelete(file, "/particles/owner_rank", H5P_DEFAULT), 0);
+    H5Fclose(file);
+  }
+  Particles read;
+  H5Header header;
+  ASSERT_EQ(read_particles_h5(PETSC_COMM_WORLD, path, read, header), 0);
+  ASSERT_EQ(read.n_owned, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(read.id[i], written.id[i]);
+    EXPECT_TRUE(same_bits(read.x[i], written.x[i]));
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace
