@@ -56,3 +56,11 @@ add_test(NAME halo_check_detects_a_skipped_pressure_refresh
 set_tests_properties(halo_exchange_on_4_ranks_matches_1_rank_bitwise halo_check_detects_a_skipped_position_refresh
                      halo_check_detects_a_skipped_pressure_refresh
                      PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 PROCESSORS 2 LABELS mpi)
+
+# Dam break on 4 ranks with a repartition check every 5 steps: every snapshot holds every
+# id exactly once, and particles did change owner (migration_check.py).
+add_test(NAME every_snapshot_of_a_rebalanced_4_rank_run_has_each_id_once
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/migration_check.py --exe ${MPSFLUME_EXE}
+                 --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work --np 4)
+set_tests_properties(every_snapshot_of_a_rebalanced_4_rank_run_has_each_id_once PROPERTIES
+                     ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 600 PROCESSORS 2 LABELS mpi)
