@@ -2,14 +2,14 @@
 """Plot the domain decomposition: particles coloured by the rank that owned them.
 
   .venv/bin/python jobs/post/partition.py output/slope_impermeable --time 0 3.0 --out partition.png
-  .venv/bin/python jobs/post/partition.py output/dam_break/step_000400.h5 --xlim 0 0.4
+  .venv/bin/python jobs/post/partition.py output/dam_break/step_000000.h5 output/dam_break/checkpoint_000400.h5
 
-SNAPSHOT is a step_NNNNNN.h5 file or an output folder; with a folder, --time picks the
-snapshots nearest the given simulated times (one panel each, stacked), default the last
-one. Colours come from the `owner_rank` dataset (files written before it existed cannot be
+Each SNAPSHOT is a step_NNNNNN.h5 or checkpoint_NNNNNN.h5 file (one panel) or an output
+folder (one panel per --time: the snapshot nearest that simulated time, default the last
+one); panels are stacked. Colours come from the `owner_rank` dataset (files written before it existed cannot be
 drawn). Fluid is drawn in the rank's colour, walls and dummies in a lighter shade of it.
-The legend gives each rank's particle count; with an output folder, the title notes how
-many repartitions (summary.json) happened up to the snapshot's step.
+The legend gives each rank's particle count; where the run's summary.json lies beside the file, the title notes how
+many repartitions (summary.json beside the file) happened up to the snapshot's step.
 """
 import argparse
 import json
@@ -65,7 +65,7 @@ def draw(fig, ax, data, folder, xlim, ylim, d0):
         ax.scatter(pos[mine & ~fluid, 0], pos[mine & ~fluid, 1], s=s, color=lighter(color), linewidths=0)
         ax.scatter(pos[mine & fluid, 0], pos[mine & fluid, 1], s=s, color=color, linewidths=0,
                    label="rank %d: %d (%d fluid)" % (r, mine.sum(), (mine & fluid).sum()))
-    ax.legend(loc="upper left", fontsize=7, markerscale=max(1.0, 4.0 / np.sqrt(s)), framealpha=0.85, ncol=2)
+    ax.legend(loc="upper right", fontsize=7, markerscale=max(1.0, 4.0 / np.sqrt(s)), framealpha=0.85, ncol=2)
     n_rep = repartitions_up_to(folder, data["step"]) if folder else None
     counts = np.bincount(owner)
     title = "t = %.2f s (step %d): %d ranks, max/mean owned %.3f" % (
@@ -79,7 +79,7 @@ def draw(fig, ax, data, folder, xlim, ylim, d0):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
                                  epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("snapshot", help="step_NNNNNN.h5 or an output folder")
+    ap.add_argument("snapshot", nargs="+", help="step_NNNNNN.h5, checkpoint_NNNNNN.h5 or an output folder")
     ap.add_argument("--time", type=float, nargs="+", default=[None], help="simulated time(s) [s] (output folder only)")
     ap.add_argument("--xlim", type=float, nargs=2, default=None, metavar=("X0", "X1"))
     ap.add_argument("--ylim", type=float, nargs=2, default=None, metavar=("Y0", "Y1"))
@@ -89,8 +89,10 @@ def main(argv=None):
     ap.add_argument("--out", default="partition.png", help="image file (default: %(default)s)")
     args = ap.parse_args(argv)
 
-    folder = args.snapshot if os.path.isdir(args.snapshot) else None
-    snaps = [mr.read_snapshot(mr.pick_snapshot(args.snapshot, t, None)) for t in args.time]
+    paths = []
+    for item in args.snapshot:
+        paths += [mr.pick_snapshot(item, t, None) for t in args.time] if os.path.isdir(item) else [item]
+    snaps = [mr.read_snapshot(path) for path in paths]
     pos = np.concatenate([d["position"] for d in snaps])
     first = snaps[0]["position"]
     sample = first[:: max(1, len(first) // 200)]
@@ -102,8 +104,8 @@ def main(argv=None):
     aspect = (ylim[1] - ylim[0]) / (xlim[1] - xlim[0])
     panel_h = max(1.6, args.width * aspect + 0.7)
     fig, axes = plt.subplots(len(snaps), 1, figsize=(args.width, panel_h * len(snaps) + 0.4), squeeze=False)
-    for ax, data in zip(axes[:, 0], snaps):
-        draw(fig, ax, data, folder, xlim, ylim, d0)
+    for ax, data, path in zip(axes[:, 0], snaps, paths):
+        draw(fig, ax, data, os.path.dirname(os.path.abspath(path)), xlim, ylim, d0)
     axes[-1, 0].set_xlabel("x [m]")
     if args.title:
         fig.suptitle(args.title, fontsize=10)
