@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <sys/resource.h>
+
 #include "boundary/surface_gauges.hpp"
 #include "cases/tank_case.hpp"
 #include "core/stop_signal.hpp"
@@ -665,6 +667,13 @@ PetscErrorCode Simulation::write_summary() {
   PetscCall(decomp_.imbalance_global(p_, &final_imbalance));
   std::int64_t reflections = 0;
   PetscCallMPI(MPI_Reduce(&wall_reflections_, &reflections, 1, MPI_INT64_T, MPI_SUM, 0, comm_));
+  // Peak resident memory of each rank (Linux reports ru_maxrss in KiB), summed and max.
+  struct rusage usage = {};
+  getrusage(RUSAGE_SELF, &usage);
+  const double rss_local = 1024.0 * static_cast<double>(usage.ru_maxrss);
+  double rss_sum = 0.0, rss_max = 0.0;
+  PetscCallMPI(MPI_Reduce(&rss_local, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, 0, comm_));
+  PetscCallMPI(MPI_Reduce(&rss_local, &rss_max, 1, MPI_DOUBLE, MPI_MAX, 0, comm_));
   if (rank_ != 0) PetscFunctionReturn(0);
   if (step_log_) fflush(step_log_);
   if (runup_csv_) fflush(runup_csv_);
@@ -692,6 +701,8 @@ PetscErrorCode Simulation::write_summary() {
   j["ppe_iterations"] = {{"mean", step_ > 0 ? static_cast<double>(stats_.ppe_iterations_sum) / step_ : 0.0},
                          {"max", stats_.ppe_iterations_max}};
   j["microseconds_per_particle_step"] = (step_ > 0 && total > 0) ? 1e6 * wall / (static_cast<double>(step_) * total) : 0.0;
+  j["peak_memory_bytes"] = {{"sum_over_ranks", rss_sum}, {"max_rank", rss_max}};
+  j["peak_memory_bytes_per_particle"] = total > 0 ? rss_sum / static_cast<double>(total) : 0.0;
   j["outputs"] = stats_.outputs;
   j["d0"] = mps_.d0;
   if (case_type_ == "flume") {

@@ -215,6 +215,10 @@ PetscErrorCode Simulation::checkpoint_if_due(bool *stop) {
   PetscCall(stop_requested_anywhere(comm_, &signalled));
   PetscCall(ckpt_schedule_.due(comm_, t_, &due));
   if (!due && !signalled) PetscFunctionReturn(0);
+  // With -ppe_pc_reuse_steps k a checkpoint waits for a step after which the Poisson
+  // preconditioner is rebuilt (a multiple of k): the restarted run, which starts with a
+  // fresh set-up, then repeats the uninterrupted run bit for bit.
+  if (!ppe_.at_rebuild_step(step_)) PetscFunctionReturn(0);
   PetscCall(PetscLogStagePush(ev_.stage_output));
   PetscCall(write_checkpoint_now());
   PetscCall(PetscLogStagePop());

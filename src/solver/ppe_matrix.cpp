@@ -24,7 +24,8 @@ PetscErrorCode number_ppe_rows(MPI_Comm comm, Particles &p, RowNumbering &rows) 
 }
 
 PetscErrorCode assemble_ppe(MPI_Comm comm, const Particles &p, const NeighborList &list, const MpsConstants &c,
-                            const RowNumbering &rows, const PpeCoefficients &k, Mat *A, Vec *b) {
+                            const RowNumbering &rows, const PpeCoefficients &k, Mat *A, Vec *b,
+                            PpeAssemblyBuffers *buffers) {
   PetscFunctionBeginUser;
   const double coef = c.laplacian_coefficient();
   const double re = c.re_laplacian;
@@ -36,52 +37,40 @@ PetscErrorCode assemble_ppe(MPI_Comm comm, const Particles &p, const NeighborLis
   // off from any free surface (a closed pocket) still has a solvable system.
   const double diag_shift = k.density * k.compressibility / (k.dt * k.dt);
 
-  std::vector<PetscInt> d_nnz(rows.n_rows, 1), o_nnz(rows.n_rows, 0);
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    if (p.row[i] < 0 || p.free_surface[i]) continue;
-    const PetscInt r = p.row[i] - rows.offset;
-    const double xi = p.x[i], yi = p.y[i];
-    for (std::int64_t m = list.offset[i]; m < list.offset[i + 1]; ++m) {
-      const std::int32_t j = list.nbr[m];
-      if (p.row[j] < 0 || p.free_surface[j]) continue;
-      const double rx = p.x[j] - xi, ry = p.y[j] - yi;
-      if (weight_r2(rx * rx + ry * ry, re) == 0.0) continue;
-      if (static_cast<std::size_t>(j) < p.n_owned)
-        ++d_nnz[r];
-      else
-        ++o_nnz[r];
-    }
+  PpeAssemblyBuffers local;
+  PpeAssemblyBuffers &buf = buffers ? *buffers : local;
+  buf.row_start.resize(static_cast<std::size_t>(rows.n_rows) + 1);
+  buf.cols.clear();
+  buf.vals.clear();
+  buf.row_start[0] = 0;
+
+  if (*b) {
+    PetscInt n_local = -1;
+    PetscCall(VecGetLocalSize(*b, &n_local));
+    if (n_local != rows.n_rows) PetscCall(VecDestroy(b));
   }
-
-  if (*A) PetscCall(MatDestroy(A));
-  PetscCall(MatCreate(comm, A));
-  PetscCall(MatSetSizes(*A, rows.n_rows, rows.n_rows, PETSC_DETERMINE, PETSC_DETERMINE));
-  PetscCall(MatSetType(*A, MATAIJ));
-  PetscCall(MatSeqAIJSetPreallocation(*A, 0, d_nnz.data()));
-  PetscCall(MatMPIAIJSetPreallocation(*A, 0, d_nnz.data(), 0, o_nnz.data()));
-  PetscCall(MatSetOption(*A, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
-  PetscCall(MatSetOption(*A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
-
-  if (*b) PetscCall(VecDestroy(b));
-  PetscCall(MatCreateVecs(*A, nullptr, b));
+  if (!*b) {
+    PetscCall(VecCreate(comm, b));
+    PetscCall(VecSetSizes(*b, rows.n_rows, PETSC_DETERMINE));
+    PetscCall(VecSetFromOptions(*b));
+  }
   PetscScalar *bb;
   PetscCall(VecGetArray(*b, &bb));
 
-  std::vector<PetscInt> cols;
-  std::vector<PetscScalar> vals;
+  // One pass: each row's entries in neighbour order (the diagonal sums in that fixed
+  // order), then sorted by column as the row-compressed format wants.
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     if (p.row[i] < 0) continue;
     const PetscInt row = p.row[i];
     const PetscInt r = row - rows.offset;
     if (p.free_surface[i]) {
-      PetscCall(MatSetValue(*A, row, row, dirichlet_diag, INSERT_VALUES));
+      buf.cols.push_back(row);
+      buf.vals.push_back(dirichlet_diag);
+      buf.row_start[r + 1] = static_cast<PetscInt>(buf.cols.size());
       bb[r] = 0.0;
       continue;
     }
-    cols.clear();
-    vals.clear();
-    cols.push_back(row);
-    vals.push_back(0.0);
+    buf.row.clear();
     double diag = 0.0;
     const double xi = p.x[i], yi = p.y[i];
     for (std::int64_t m = list.offset[i]; m < list.offset[i + 1]; ++m) {
@@ -92,19 +81,33 @@ PetscErrorCode assemble_ppe(MPI_Comm comm, const Particles &p, const NeighborLis
       if (w == 0.0) continue;
       diag += coef * w;
       if (p.free_surface[j]) continue;  // p_j = 0 is known: nothing moves to the right side
-      cols.push_back(p.row[j]);
-      vals.push_back(-coef * w);
+      buf.row.emplace_back(p.row[j], -coef * w);
     }
-    vals[0] = (diag > 0.0 ? diag : dirichlet_diag) + diag_shift;
-    PetscCall(MatSetValues(*A, 1, &row, static_cast<PetscInt>(cols.size()), cols.data(), vals.data(), INSERT_VALUES));
+    buf.row.emplace_back(row, (diag > 0.0 ? diag : dirichlet_diag) + diag_shift);
+    std::sort(buf.row.begin(), buf.row.end(),
+              [](const std::pair<PetscInt, PetscScalar> &a, const std::pair<PetscInt, PetscScalar> &b2) {
+                return a.first < b2.first;
+              });
+    for (const auto &e : buf.row) {
+      buf.cols.push_back(e.first);
+      buf.vals.push_back(e.second);
+    }
+    buf.row_start[r + 1] = static_cast<PetscInt>(buf.cols.size());
     if (k.divergence)
       bb[r] = -k.density / k.dt * k.divergence[i] + source_scale * (k.n_start[i] - c.n0_density);
     else
       bb[r] = source_scale * (p.n[i] - c.n0_density);
   }
   PetscCall(VecRestoreArray(*b, &bb));
-  PetscCall(MatAssemblyBegin(*A, MAT_FINAL_ASSEMBLY));
-  PetscCall(MatAssemblyEnd(*A, MAT_FINAL_ASSEMBLY));
+
+  if (*A) PetscCall(MatDestroy(A));
+  PetscCall(MatCreate(comm, A));
+  PetscCall(MatSetSizes(*A, rows.n_rows, rows.n_rows, PETSC_DETERMINE, PETSC_DETERMINE));
+  PetscCall(MatSetType(*A, MATAIJ));
+  // Preallocates from the arrays (diagonal and off-diagonal blocks counted by PETSc),
+  // inserts the sorted rows and assembles.
+  PetscCall(MatSeqAIJSetPreallocationCSR(*A, buf.row_start.data(), buf.cols.data(), buf.vals.data()));
+  PetscCall(MatMPIAIJSetPreallocationCSR(*A, buf.row_start.data(), buf.cols.data(), buf.vals.data()));
   PetscCall(MatSetOption(*A, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(*A, MAT_SPD, PETSC_TRUE));
   PetscFunctionReturn(0);

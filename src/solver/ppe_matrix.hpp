@@ -4,6 +4,7 @@
 // Rows are the owned particles that carry pressure; free-surface rows are Dirichlet
 // (p = 0) and decoupled, so the matrix is symmetric positive definite.
 
+#include <utility>
 #include <vector>
 
 #include <petscmat.h>
@@ -35,9 +36,19 @@ struct PpeCoefficients {
   const double *n_start = nullptr;
 };
 
-// Collective. Builds A (exactly preallocated, no off-process entries) and fills b.
-// Needs p.row, p.free_surface and p.kind valid on ghosts. `A` is created or replaced.
+// Row-compressed arrays of one assembly, kept by the caller so that steps reuse their
+// memory instead of allocating it again.
+struct PpeAssemblyBuffers {
+  std::vector<PetscInt> row_start, cols;
+  std::vector<PetscScalar> vals;
+  std::vector<std::pair<PetscInt, PetscScalar>> row;
+};
+
+// Collective. Builds A (from row-compressed arrays with sorted columns: exact
+// preallocation, no off-process entries) and fills b. Needs p.row, p.free_surface and
+// p.kind valid on ghosts. `A` is created or replaced. `buffers` may be null.
 PetscErrorCode assemble_ppe(MPI_Comm comm, const Particles &p, const NeighborList &list, const MpsConstants &c,
-                            const RowNumbering &rows, const PpeCoefficients &k, Mat *A, Vec *b);
+                            const RowNumbering &rows, const PpeCoefficients &k, Mat *A, Vec *b,
+                            PpeAssemblyBuffers *buffers = nullptr);
 
 }  // namespace mpsflume

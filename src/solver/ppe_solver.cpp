@@ -1,5 +1,7 @@
 #include "solver/ppe_solver.hpp"
 
+#include <cstring>
+
 namespace mpsflume {
 
 PpeSolver::~PpeSolver() {
@@ -10,9 +12,38 @@ PpeSolver::~PpeSolver() {
   if (ksp_) (void)KSPDestroy(&ksp_);
 }
 
+namespace {
+
+// BoomerAMG defaults measured on this code's matrices (docs/performance.md), set only
+// where the user has not set the key, so every one stays a PETSc option.
+const char *const kAmgDefaults[][2] = {
+    {"-pc_hypre_boomeramg_coarsen_type", "HMIS"}, {"-pc_hypre_boomeramg_interp_type", "ext+i"},
+    {"-pc_hypre_boomeramg_P_max", "4"},           {"-pc_hypre_boomeramg_agg_nl", "1"},
+    {"-pc_hypre_boomeramg_strong_threshold", "0.5"}};
+
+}  // namespace
+
 PetscErrorCode PpeSolver::create(MPI_Comm comm) {
   PetscFunctionBeginUser;
   comm_ = comm;
+  // hypre's recommended CPU settings plus a stronger threshold (the MPS Laplacian couples
+  // about 50 neighbours, like a 3-D stencil), each set only where the user has not.
+  bool defaulted[sizeof(kAmgDefaults) / sizeof(kAmgDefaults[0])] = {};
+  for (std::size_t k = 0; k < sizeof(kAmgDefaults) / sizeof(kAmgDefaults[0]); ++k) {
+    PetscBool set = PETSC_FALSE;
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, kAmgDefaults[k][0], &set));
+    if (!set) PetscCall(PetscOptionsSetValue(nullptr, kAmgDefaults[k][0], kAmgDefaults[k][1]));
+    defaulted[k] = !set;
+  }
+  PetscOptionsBegin(comm, nullptr, "Pressure Poisson solver", nullptr);
+  PetscCall(PetscOptionsInt("-ppe_pc_reuse_steps",
+                            "Steps over which one preconditioner set-up is reused (rebuilt on multiples of it and "
+                            "when the rows change; checkpoints wait for such a step) [-], 1 to 1000",
+                            nullptr, reuse_steps_, &reuse_steps_, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(reuse_steps_ >= 1 && reuse_steps_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Option -ppe_pc_reuse_steps = %d is out of range: allowed 1 <= ppe_pc_reuse_steps <= 1000",
+             (int)reuse_steps_);
   PetscCall(KSPCreate(comm, &ksp_));
   PetscCall(KSPSetType(ksp_, KSPCG));
   PC pc;
@@ -22,13 +53,22 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm) {
   PetscCall(KSPSetTolerances(ksp_, 1.0e-8, 1.0e-50, PETSC_DEFAULT, 1000));
   PetscCall(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
   PetscCall(KSPSetFromOptions(ksp_));
+  // Another preconditioner than BoomerAMG was chosen: the defaults above are not the
+  // user's keys and must not count as unused ones.
+  PetscBool is_hypre = PETSC_FALSE;
+  PetscCall(PetscObjectTypeCompare((PetscObject)pc, PCHYPRE, &is_hypre));
+  const char *hypre_type = nullptr;
+  if (is_hypre) PetscCall(PCHYPREGetType(pc, &hypre_type));
+  if (!is_hypre || !hypre_type || std::strcmp(hypre_type, "boomeramg") != 0)
+    for (std::size_t k = 0; k < sizeof(kAmgDefaults) / sizeof(kAmgDefaults[0]); ++k)
+      if (defaulted[k]) PetscCall(PetscOptionsClearValue(nullptr, kAmgDefaults[k][0]));
   PetscFunctionReturn(0);
 }
 
 PetscErrorCode PpeSolver::assemble(const Particles &p, const NeighborList &list, const MpsConstants &c,
                                    const PpeCoefficients &k) {
   PetscFunctionBeginUser;
-  PetscCall(assemble_ppe(comm_, p, list, c, rows_, k, &A_, &b_));
+  PetscCall(assemble_ppe(comm_, p, list, c, rows_, k, &A_, &b_, &buffers_));
   PetscFunctionReturn(0);
 }
 
@@ -36,15 +76,24 @@ PetscErrorCode PpeSolver::solve(Particles &p, PetscInt step, PpeSolveStats &stat
                                 PetscLogEvent solve_event) {
   PetscFunctionBeginUser;
   // The preconditioner and work vectors are tied to the old layout, on every rank.
-  int changed = last_local_rows_ != rows_.n_rows ? 1 : 0, any_changed = 0;
-  PetscCallMPI(MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, comm_));
-  if (any_changed) {
+  // The signature follows which particle sits in which row: a preconditioner is only
+  // reused for the same rows in the same order.
+  std::uint64_t signature = 1469598103934665603ull;
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    if (p.row[i] >= 0) signature = (signature ^ static_cast<std::uint64_t>(p.id[i])) * 1099511628211ull;
+  int flags[2] = {last_local_rows_ != rows_.n_rows ? 1 : 0, signature != last_row_signature_ ? 1 : 0}, any[2] = {0, 0};
+  PetscCallMPI(MPI_Allreduce(flags, any, 2, MPI_INT, MPI_MAX, comm_));
+  if (any[0]) {
     PetscCall(KSPReset(ksp_));
     if (x_) PetscCall(VecDestroy(&x_));
     last_local_rows_ = rows_.n_rows;
   }
+  last_row_signature_ = signature;
   if (!x_) PetscCall(VecDuplicate(b_, &x_));
+  const bool rebuild = any[0] || any[1] || step % reuse_steps_ == 0;
+  PetscCall(KSPSetReusePreconditioner(ksp_, rebuild ? PETSC_FALSE : PETSC_TRUE));
   PetscCall(KSPSetOperators(ksp_, A_, A_));
+  if (rebuild) ++setups_;
 
   // The previous pressure is the initial guess: it is close, which saves iterations.
   PetscScalar *xx;

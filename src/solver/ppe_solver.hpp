@@ -2,6 +2,8 @@
 // KSP for the pressure Poisson equation: CG + hypre BoomerAMG by default, every choice
 // overridable with PETSc's own -ksp_* and -pc_* keys.
 
+#include <cstdint>
+
 #include <petscksp.h>
 
 #include "core/particles.hpp"
@@ -33,6 +35,17 @@ class PpeSolver {
   PetscErrorCode solve(Particles &p, PetscInt step, PpeSolveStats &stats, PetscLogEvent setup_event,
                        PetscLogEvent solve_event);
 
+  // Steps over which one AMG set-up is reused (-ppe_pc_reuse_steps): the preconditioner
+  // is rebuilt on every step that is a multiple of it, and whenever the rows changed
+  // (count or particle order, on any rank). A pure function of the step number and the
+  // state, so a restart from a checkpoint on such a step repeats the uninterrupted run.
+  PetscInt reuse_steps() const { return reuse_steps_; }
+  // Whether a checkpoint after `completed_steps` steps can be restarted bit for bit:
+  // the next step rebuilds the preconditioner anyway.
+  bool at_rebuild_step(PetscInt completed_steps) const { return completed_steps % reuse_steps_ == 0; }
+  // AMG set-ups done so far on this process.
+  PetscInt setups() const { return setups_; }
+
   const RowNumbering &rows() const { return rows_; }
   Mat matrix() const { return A_; }
   Vec rhs() const { return b_; }
@@ -45,7 +58,11 @@ class PpeSolver {
   Mat A_ = nullptr;
   Vec b_ = nullptr, x_ = nullptr;
   PetscInt last_local_rows_ = -1;
+  std::uint64_t last_row_signature_ = 0;
+  PetscInt reuse_steps_ = 1;
+  PetscInt setups_ = 0;
   RowNumbering rows_;
+  PpeAssemblyBuffers buffers_;
 };
 
 }  // namespace mpsflume
