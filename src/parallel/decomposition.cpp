@@ -205,8 +205,8 @@ PetscErrorCode Decomposition::exchange(const std::vector<std::vector<char>> &sen
 PetscErrorCode Decomposition::migrate(Particles &p) {
   PetscFunctionBeginUser;
   p.clear_ghosts();
-  ghost_send_.clear();
-  ghost_recv_count_.clear();
+  for (auto &list : ghost_send_) list.clear();
+  std::fill(ghost_recv_count_.begin(), ghost_recv_count_.end(), 0);
   if (size_ == 1) {
     stats_.moved_global = 0;
     PetscFunctionReturn(0);
@@ -280,7 +280,8 @@ PetscErrorCode Decomposition::build_ghosts(Particles &p) {
   PetscFunctionBeginUser;
   p.clear_ghosts();
   const std::size_t n_peers = neighbors_.size();
-  ghost_send_.assign(n_peers, {});
+  ghost_send_.resize(n_peers);
+  for (auto &list : ghost_send_) list.clear();  // keeps their memory for this step
   ghost_recv_count_.assign(n_peers, 0);
   if (size_ == 1 || n_peers == 0) PetscFunctionReturn(0);
   std::vector<int> peer_index(size_, -1);
@@ -309,8 +310,10 @@ PetscErrorCode Decomposition::build_ghosts(Particles &p) {
         ghost_send_[peer_index[o]].push_back(static_cast<std::int32_t>(i));
       }
   }
-  std::vector<std::vector<char>> send(n_peers), recv;
+  std::vector<std::vector<char>> &send = send_buf_, &recv = recv_buf_;
+  send.resize(n_peers);
   for (std::size_t k = 0; k < n_peers; ++k) {
+    send[k].clear();
     send[k].reserve(ghost_send_[k].size() * sizeof(GhostRecord));
     for (const std::int32_t i : ghost_send_[k]) {
       const GhostRecord rec{p.x[i], p.y[i], p.u[i], p.v[i], p.p[i], p.n[i], p.id[i],
@@ -351,8 +354,10 @@ PetscErrorCode Decomposition::update_ghosts(Particles &p, unsigned fields) {
   PetscFunctionBeginUser;
   const std::size_t n_peers = neighbors_.size();
   if (size_ == 1 || n_peers == 0) PetscFunctionReturn(0);
-  std::vector<std::vector<char>> send(n_peers), recv;
+  std::vector<std::vector<char>> &send = send_buf_, &recv = recv_buf_;
+  send.resize(n_peers);
   for (std::size_t k = 0; k < n_peers; ++k) {
+    send[k].clear();
     for (const std::int32_t i : ghost_send_[k]) {
       if (fields & kGhostPosition) { append_bytes(send[k], p.x[i]); append_bytes(send[k], p.y[i]); }
       if (fields & kGhostVelocity) { append_bytes(send[k], p.u[i]); append_bytes(send[k], p.v[i]); }

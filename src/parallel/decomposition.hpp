@@ -102,6 +102,8 @@ class Decomposition {
   std::vector<int> neighbors_;         // ranks owning a block touching one of ours
   std::vector<std::vector<std::int32_t>> ghost_send_;  // per neighbour: local indices sent
   std::vector<std::int64_t> ghost_recv_count_;         // per neighbour: ghosts received
+  // Message buffers of the ghost exchanges, kept so that steps reuse their memory.
+  std::vector<std::vector<char>> send_buf_, recv_buf_;
   MigrationStats stats_;
 };
 
