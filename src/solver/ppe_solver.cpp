@@ -1,7 +1,5 @@
 #include "solver/ppe_solver.hpp"
 
-#include <cstring>
-
 namespace mpsflume {
 
 PpeSolver::~PpeSolver() {
@@ -12,29 +10,9 @@ PpeSolver::~PpeSolver() {
   if (ksp_) (void)KSPDestroy(&ksp_);
 }
 
-namespace {
-
-// BoomerAMG defaults measured on this code's matrices (docs/performance.md), set only
-// where the user has not set the key, so every one stays a PETSc option.
-const char *const kAmgDefaults[][2] = {
-    {"-pc_hypre_boomeramg_coarsen_type", "HMIS"}, {"-pc_hypre_boomeramg_interp_type", "ext+i"},
-    {"-pc_hypre_boomeramg_P_max", "4"},           {"-pc_hypre_boomeramg_agg_nl", "1"},
-    {"-pc_hypre_boomeramg_strong_threshold", "0.5"}};
-
-}  // namespace
-
 PetscErrorCode PpeSolver::create(MPI_Comm comm) {
   PetscFunctionBeginUser;
   comm_ = comm;
-  // hypre's recommended CPU settings plus a stronger threshold (the MPS Laplacian couples
-  // about 50 neighbours, like a 3-D stencil), each set only where the user has not.
-  bool defaulted[sizeof(kAmgDefaults) / sizeof(kAmgDefaults[0])] = {};
-  for (std::size_t k = 0; k < sizeof(kAmgDefaults) / sizeof(kAmgDefaults[0]); ++k) {
-    PetscBool set = PETSC_FALSE;
-    PetscCall(PetscOptionsHasName(nullptr, nullptr, kAmgDefaults[k][0], &set));
-    if (!set) PetscCall(PetscOptionsSetValue(nullptr, kAmgDefaults[k][0], kAmgDefaults[k][1]));
-    defaulted[k] = !set;
-  }
   PetscOptionsBegin(comm, nullptr, "Pressure Poisson solver", nullptr);
   PetscCall(PetscOptionsInt("-ppe_pc_reuse_steps",
                             "Steps over which one preconditioner set-up is reused (rebuilt on multiples of it and "
@@ -53,15 +31,6 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm) {
   PetscCall(KSPSetTolerances(ksp_, 1.0e-8, 1.0e-50, PETSC_DEFAULT, 1000));
   PetscCall(KSPSetInitialGuessNonzero(ksp_, PETSC_TRUE));
   PetscCall(KSPSetFromOptions(ksp_));
-  // Another preconditioner than BoomerAMG was chosen: the defaults above are not the
-  // user's keys and must not count as unused ones.
-  PetscBool is_hypre = PETSC_FALSE;
-  PetscCall(PetscObjectTypeCompare((PetscObject)pc, PCHYPRE, &is_hypre));
-  const char *hypre_type = nullptr;
-  if (is_hypre) PetscCall(PCHYPREGetType(pc, &hypre_type));
-  if (!is_hypre || !hypre_type || std::strcmp(hypre_type, "boomeramg") != 0)
-    for (std::size_t k = 0; k < sizeof(kAmgDefaults) / sizeof(kAmgDefaults[0]); ++k)
-      if (defaulted[k]) PetscCall(PetscOptionsClearValue(nullptr, kAmgDefaults[k][0]));
   PetscFunctionReturn(0);
 }
 
