@@ -13,6 +13,15 @@ PpeSolver::~PpeSolver() {
 PetscErrorCode PpeSolver::create(MPI_Comm comm) {
   PetscFunctionBeginUser;
   comm_ = comm;
+  PetscOptionsBegin(comm, nullptr, "Pressure Poisson solver", nullptr);
+  PetscCall(PetscOptionsInt("-ppe_pc_reuse_steps",
+                            "Steps over which one preconditioner set-up is reused (rebuilt on multiples of it and "
+                            "when the rows change; checkpoints wait for such a step) [-], 1 to 1000",
+                            nullptr, reuse_steps_, &reuse_steps_, nullptr));
+  PetscOptionsEnd();
+  PetscCheck(reuse_steps_ >= 1 && reuse_steps_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Option -ppe_pc_reuse_steps = %d is out of range: allowed 1 <= ppe_pc_reuse_steps <= 1000",
+             (int)reuse_steps_);
   PetscCall(KSPCreate(comm, &ksp_));
   PetscCall(KSPSetType(ksp_, KSPCG));
   PC pc;
@@ -28,7 +37,7 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm) {
 PetscErrorCode PpeSolver::assemble(const Particles &p, const NeighborList &list, const MpsConstants &c,
                                    const PpeCoefficients &k) {
   PetscFunctionBeginUser;
-  PetscCall(assemble_ppe(comm_, p, list, c, rows_, k, &A_, &b_));
+  PetscCall(assemble_ppe(comm_, p, list, c, rows_, k, &A_, &b_, &buffers_));
   PetscFunctionReturn(0);
 }
 
@@ -36,15 +45,24 @@ PetscErrorCode PpeSolver::solve(Particles &p, PetscInt step, PpeSolveStats &stat
                                 PetscLogEvent solve_event) {
   PetscFunctionBeginUser;
   // The preconditioner and work vectors are tied to the old layout, on every rank.
-  int changed = last_local_rows_ != rows_.n_rows ? 1 : 0, any_changed = 0;
-  PetscCallMPI(MPI_Allreduce(&changed, &any_changed, 1, MPI_INT, MPI_MAX, comm_));
-  if (any_changed) {
+  // The signature follows which particle sits in which row: a preconditioner is only
+  // reused for the same rows in the same order.
+  std::uint64_t signature = 1469598103934665603ull;
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    if (p.row[i] >= 0) signature = (signature ^ static_cast<std::uint64_t>(p.id[i])) * 1099511628211ull;
+  int flags[2] = {last_local_rows_ != rows_.n_rows ? 1 : 0, signature != last_row_signature_ ? 1 : 0}, any[2] = {0, 0};
+  PetscCallMPI(MPI_Allreduce(flags, any, 2, MPI_INT, MPI_MAX, comm_));
+  if (any[0]) {
     PetscCall(KSPReset(ksp_));
     if (x_) PetscCall(VecDestroy(&x_));
     last_local_rows_ = rows_.n_rows;
   }
+  last_row_signature_ = signature;
   if (!x_) PetscCall(VecDuplicate(b_, &x_));
+  const bool rebuild = any[0] || any[1] || step % reuse_steps_ == 0;
+  PetscCall(KSPSetReusePreconditioner(ksp_, rebuild ? PETSC_FALSE : PETSC_TRUE));
   PetscCall(KSPSetOperators(ksp_, A_, A_));
+  if (rebuild) ++setups_;
 
   // The previous pressure is the initial guess: it is close, which saves iterations.
   PetscScalar *xx;
