@@ -5,6 +5,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/error_report.hpp"
 #include "core/stop_signal.hpp"
 #include "simulation.hpp"
 
@@ -15,18 +16,20 @@ static const char help[] =
 
 namespace {
 
+std::string case_file_from_args(int argc, char **argv) {
+  for (int a = 1; a + 1 < argc; ++a)
+    if (std::strcmp(argv[a], "-options_file_yaml") == 0 || std::strcmp(argv[a], "-options_file") == 0) return argv[a + 1];
+  return "";
+}
+
 // The case name (output directory default) is the stem of the YAML case file.
 std::string case_name_from_args(int argc, char **argv) {
-  for (int a = 1; a + 1 < argc; ++a) {
-    if (std::strcmp(argv[a], "-options_file_yaml") == 0 || std::strcmp(argv[a], "-options_file") == 0) {
-      std::string path = argv[a + 1];
-      const auto slash = path.find_last_of('/');
-      if (slash != std::string::npos) path = path.substr(slash + 1);
-      const auto dot = path.find_last_of('.');
-      return dot == std::string::npos ? path : path.substr(0, dot);
-    }
-  }
-  return "";
+  std::string path = case_file_from_args(argc, argv);
+  if (path.empty()) return "";
+  const auto slash = path.find_last_of('/');
+  if (slash != std::string::npos) path = path.substr(slash + 1);
+  const auto dot = path.find_last_of('.');
+  return dot == std::string::npos ? path : path.substr(0, dot);
 }
 
 // Collective. Any key nobody read is a typo or a key of another version: stop before work.
@@ -71,14 +74,21 @@ PetscErrorCode run_main(int argc, char **argv, bool *stopped_on_signal) {
 
 }  // namespace
 
+// PETSc error codes share the range of exit statuses: a failure must never read as 75.
+int exit_status_of_error(PetscErrorCode ierr) {
+  return ierr > 0 && ierr < 256 && ierr != mpsflume::kExitCheckpointedOnSignal ? static_cast<int>(ierr) : 1;
+}
+
 int main(int argc, char **argv) {
-  PetscCall(PetscInitialize(&argc, &argv, nullptr, help));
+  // Before PetscInitialize, which reads the case file: its errors are reported compactly too.
+  if (mpsflume::push_compact_error_handler(case_file_from_args(argc, argv))) return 1;
+  const PetscErrorCode init = PetscInitialize(&argc, &argv, nullptr, help);
+  if (init) return exit_status_of_error(init);
   bool stopped_on_signal = false;
   const PetscErrorCode ierr = run_main(argc, argv, &stopped_on_signal);
   // A failed run exits non-zero through PETSc's error path; finalize either way.
   const PetscErrorCode fin = PetscFinalize();
-  // PETSc error codes share the range of exit statuses: a failure must never read as 75.
-  if (ierr) return ierr < 256 && ierr != mpsflume::kExitCheckpointedOnSignal ? static_cast<int>(ierr) : 1;
+  if (ierr) return exit_status_of_error(ierr);
   if (fin) return 1;
   // The job script's cue to resubmit with -restart (README.md, docs/restart.md).
   return stopped_on_signal ? mpsflume::kExitCheckpointedOnSignal : 0;

@@ -10,6 +10,7 @@
 
 #include "boundary/surface_gauges.hpp"
 #include "cases/tank_case.hpp"
+#include "core/check_range.hpp"
 #include "core/stop_signal.hpp"
 #include "mps/permeable_drag.hpp"
 #include "waves/cnoidal_wave.hpp"
@@ -69,10 +70,10 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
     PetscCall(PetscOptionsInt("-breaker_min_cells", "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr, breaker_min_cells_, &breaker_min_cells_, nullptr));
     PetscOptionsEnd();
     if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
-    PetscCheck(probe_interval_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -probe_interval = %g is out of range: allowed > 0", probe_interval_);
-    PetscCheck(breaker_cell_ >= 1 && breaker_cell_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_cell = %g is out of range: allowed 1 <= breaker_cell <= 10", breaker_cell_);
-    PetscCheck(breaker_window_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_window = %g is out of range: allowed > 0", breaker_window_);
-    PetscCheck(breaker_min_cells_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_min_cells = %d is out of range: allowed >= 1", (int)breaker_min_cells_);
+    MPSFLUME_CHECK_RANGE(comm, probe_interval_ > 0 && std::isfinite(probe_interval_), "-probe_interval", probe_interval_, "probe_interval > 0");
+    MPSFLUME_CHECK_RANGE(comm, breaker_cell_ >= 1 && breaker_cell_ <= 10, "-breaker_cell", breaker_cell_, "1 <= breaker_cell <= 10");
+    MPSFLUME_CHECK_RANGE(comm, breaker_window_ > 0 && std::isfinite(breaker_window_), "-breaker_window", breaker_window_, "breaker_window > 0");
+    MPSFLUME_CHECK_RANGE(comm, breaker_min_cells_ >= 1, "-breaker_min_cells", breaker_min_cells_, "breaker_min_cells >= 1");
   }
   c_ = make_mps_constants(mps_);
   PetscCall(ppe_.create(comm));

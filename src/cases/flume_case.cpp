@@ -6,19 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace mpsflume {
+#include "core/check_range.hpp"
 
-// Ranges that depend on other values are formatted first so every message has the shape
-// of the ones in core/params.cpp (std::snprintf: PETSc's printf writes %g of 1 as "1.").
-#define MPSFLUME_FLUME_CHECK(comm, cond, key, value, ...)                                                       \
-  do {                                                                                                         \
-    if (!(cond)) {                                                                                             \
-      char range_[320];                                                                                        \
-      std::snprintf(range_, sizeof(range_), __VA_ARGS__);                                                      \
-      SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "Option %s = %g is out of range: allowed %s", key, (double)(value), \
-              range_);                                                                                         \
-    }                                                                                                          \
-  } while (0)
+namespace mpsflume {
 
 namespace {
 
@@ -81,42 +71,42 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
   PetscOptionsEnd();
   p.permeable_start = start;
 
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.depth) && p.depth >= 2 * d0, "-flume_depth", p.depth, "flume_depth >= 2 d0 = %g m", 2 * d0);
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.flat_length) && p.flat_length > 0, "-flume_flat_length", p.flat_length, "flume_flat_length > 0");
-  MPSFLUME_FLUME_CHECK(comm, p.slope >= 0 && p.slope <= 1, "-flume_slope", p.slope, "0 (flat channel) or 0 < flume_slope <= 1");
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.runup_height) && p.runup_height >= 0, "-flume_runup_height", p.runup_height, "flume_runup_height >= 0");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.depth) && p.depth >= 2 * d0, "-flume_depth", p.depth, "flume_depth >= 2 d0 = %g m", 2 * d0);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.flat_length) && p.flat_length > 0, "-flume_flat_length", p.flat_length, "flume_flat_length > 0");
+  MPSFLUME_CHECK_RANGE(comm, p.slope >= 0 && p.slope <= 1, "-flume_slope", p.slope, "0 (flat channel) or 0 < flume_slope <= 1");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.runup_height) && p.runup_height >= 0, "-flume_runup_height", p.runup_height, "flume_runup_height >= 0");
   if (p.slope == 0) {
     // A flat channel: the toe sits at the end wall, so bed_y is 0 everywhere.
-    MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.length) && p.length >= 4 * d0, "-flume_length", p.length,
+    MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.length) && p.length >= 4 * d0, "-flume_length", p.length,
                          "flume_length >= 4 d0 = %g m (required with -flume_slope 0)", 4 * d0);
-    MPSFLUME_FLUME_CHECK(comm, p.permeable_thickness == 0, "-permeable_thickness", p.permeable_thickness,
+    MPSFLUME_CHECK_RANGE(comm, p.permeable_thickness == 0, "-permeable_thickness", p.permeable_thickness,
                          "0 with -flume_slope 0 (the layer lies on a slope)");
     p.flat_length = p.length;
   }
   const double min_length = p.slope > 0 ? length_for_rise(p, p.depth + p.runup_height) : p.length;
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.length) && (p.length == 0 || p.length >= min_length * (1 - 1e-12)), "-flume_length", p.length,
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.length) && (p.length == 0 || p.length >= min_length * (1 - 1e-12)), "-flume_length", p.length,
                        "0 (automatic) or flume_length >= flume_flat_length + (flume_depth + flume_runup_height) / flume_slope = %g m, "
                        "so that the slope top is flume_runup_height above still water", min_length);
   if (p.length == 0) p.length = min_length;
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.wall_height) && p.wall_height >= d0, "-flume_wall_height", p.wall_height, "flume_wall_height >= d0 = %g m", d0);
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.paddle_clearance) && p.paddle_clearance >= 0, "-flume_paddle_clearance", p.paddle_clearance, "flume_paddle_clearance >= 0");
-  MPSFLUME_FLUME_CHECK(comm, p.permeable_thickness == 0 || (p.permeable_thickness >= d0 && p.permeable_thickness < p.depth), "-permeable_thickness",
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.wall_height) && p.wall_height >= d0, "-flume_wall_height", p.wall_height, "flume_wall_height >= d0 = %g m", d0);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.paddle_clearance) && p.paddle_clearance >= 0, "-flume_paddle_clearance", p.paddle_clearance, "flume_paddle_clearance >= 0");
+  MPSFLUME_CHECK_RANGE(comm, p.permeable_thickness == 0 || (p.permeable_thickness >= d0 && p.permeable_thickness < p.depth), "-permeable_thickness",
                        p.permeable_thickness, "0 (no layer) or d0 = %g m <= permeable_thickness < flume_depth = %g m", d0, p.depth);
   if (p.permeable_thickness > 0)
-    MPSFLUME_FLUME_CHECK(comm, p.permeable_start >= p.flat_length && p.permeable_start < p.length, "-permeable_start", p.permeable_start,
+    MPSFLUME_CHECK_RANGE(comm, p.permeable_start >= p.flat_length && p.permeable_start < p.length, "-permeable_start", p.permeable_start,
                          "a point of the slope: flume_flat_length = %g m <= permeable_start < flume_length = %g m", p.flat_length, p.length);
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.permeable_cd) && p.permeable_cd > 0, "-permeable_cd", p.permeable_cd, "permeable_cd > 0");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_cd) && p.permeable_cd > 0, "-permeable_cd", p.permeable_cd, "permeable_cd > 0");
   const double alpha_max = std::max(mps.re_density, mps.re_laplacian);
-  MPSFLUME_FLUME_CHECK(comm, p.permeable_alpha > 0 && p.permeable_alpha <= alpha_max, "-permeable_alpha", p.permeable_alpha,
+  MPSFLUME_CHECK_RANGE(comm, p.permeable_alpha > 0 && p.permeable_alpha <= alpha_max, "-permeable_alpha", p.permeable_alpha,
                        "0 < permeable_alpha <= max(re_density, re_laplacian) = %g (u_bar reads the step's neighbour list)", alpha_max);
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.permeable_grain_size) && p.permeable_grain_size >= 0, "-permeable_grain_size",
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_grain_size) && p.permeable_grain_size >= 0, "-permeable_grain_size",
                        p.permeable_grain_size, "0 (d0) or permeable_grain_size > 0");
   if (p.permeable_grain_size == 0) p.permeable_grain_size = d0;
   const double zone_max = p.slope > 0 ? p.length - p.flat_length : p.length;
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.damping_length) && p.damping_length >= 0 && p.damping_length < zone_max,
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.damping_length) && p.damping_length >= 0 && p.damping_length < zone_max,
                        "-damping_length", p.damping_length, "0 (none) or 0 < damping_length < %g m (the %s)", zone_max,
                        p.slope > 0 ? "slope's length" : "channel's length");
-  MPSFLUME_FLUME_CHECK(comm, std::isfinite(p.damping_rate) && p.damping_rate > 0, "-damping_rate", p.damping_rate, "damping_rate > 0");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.damping_rate) && p.damping_rate > 0, "-damping_rate", p.damping_rate, "damping_rate > 0");
   PetscFunctionReturn(0);
 }
 
@@ -138,6 +128,14 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   // The reader checks every key; the checks here guard callers (tests) that fill the
   // structs themselves, and the defaults left unresolved there resolve as the reader would.
   const std::int64_t nd = walls.dummy_rows > 0 ? walls.dummy_rows : static_cast<std::int64_t>(std::ceil(mps.re_density));
+  {
+    const bool flat_bed = flume.slope == 0;
+    const double span = flume.length > 0 || flat_bed ? flume.length : length_for_rise(flume, flume.depth + flume.runup_height);
+    const double rows = (nd + 2) * d0;
+    const double top = std::max(flume.depth + std::max(flume.wall_height, 0.0), flume.slope * (span - flume.flat_length));
+    PetscCall(check_particle_budget(comm, mps, flume.paddle_clearance + span + 2 * rows,
+                                    top + flume.permeable_thickness * std::sqrt(1 + flume.slope * flume.slope) + 2 * rows, "flume"));
+  }
   const std::int64_t ny_water = std::llround(flume.depth / d0);
   PetscCheck(ny_water >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "The flume depth %g m holds fewer than 2 rows at -d0 %g", flume.depth, d0);
   PetscCheck(flume.slope >= 0 && flume.flat_length > 0 && (flume.slope > 0 || flume.length > 0), comm, PETSC_ERR_ARG_OUTOFRANGE,
@@ -261,5 +259,3 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
 }
 
 }  // namespace mpsflume
-
-#undef MPSFLUME_FLUME_CHECK

@@ -12,6 +12,9 @@ PetscErrorCode build_tank_case(MPI_Comm comm, const TankParams &tank, const Wall
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
   PetscCallMPI(MPI_Comm_size(comm, &size));
   const double d0 = mps.d0;
+  const double pad_rows = (walls.dummy_rows + 2) * d0;
+  PetscCall(check_particle_budget(comm, mps, tank.tank_width + 2 * pad_rows, tank.tank_height + pad_rows,
+                                  dam_break ? "dam-break tank" : "tank"));
   const auto cells = [d0](double length) { return static_cast<std::int64_t>(std::llround(length / d0)); };
   const std::int64_t nx = cells(tank.tank_width), ny_wall = cells(tank.tank_height);
   const std::int64_t nx_water = dam_break ? cells(tank.column_width) : nx;

@@ -2,13 +2,9 @@
 
 #include <cmath>
 
-namespace mpsflume {
+#include "core/check_range.hpp"
 
-namespace {
-// A uniform message so every range error reads the same way.
-#define MPSFLUME_CHECK_RANGE(comm, cond, key, value, range) \
-  PetscCheck((cond), comm, PETSC_ERR_ARG_OUTOFRANGE, "Option %s = %g is out of range: allowed %s", key, (double)(value), range)
-}  // namespace
+namespace mpsflume {
 
 PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p) {
   PetscFunctionBeginUser;
@@ -33,6 +29,7 @@ PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p) {
   PetscCall(PetscOptionsReal("-ppe_relaxation", "Relaxation factor of the Poisson source term [-], 0 < gamma <= 1 (1: the paper's eq. 11 as written)", nullptr, p.ppe_relaxation, &p.ppe_relaxation, nullptr));
   PetscCall(PetscOptionsReal("-ppe_compressibility", "Artificial compressibility kappa on the Poisson diagonal [1/Pa], >= 0", nullptr, p.ppe_compressibility, &p.ppe_compressibility, nullptr));
   PetscCall(PetscOptionsReal("-neighbor_skin", "Extra neighbour search radius covering one step's motion [d0], 0 to 2", nullptr, p.neighbor_skin, &p.neighbor_skin, nullptr));
+  PetscCall(PetscOptionsInt("-max_particles", "Largest number of particles a case may build (fluid, wall and dummy) [-], >= 1", nullptr, p.max_particles, &p.max_particles, nullptr));
   PetscOptionsEnd();
   p.gradient = grad == 0 ? GradientForm::kLocalMinimum : (grad == 1 ? GradientForm::kPlain : GradientForm::kSymmetric);
   p.clip_negative_pressure = clip == PETSC_TRUE;
@@ -49,6 +46,7 @@ PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p) {
   MPSFLUME_CHECK_RANGE(comm, p.ppe_relaxation > 0 && p.ppe_relaxation <= 1, "-ppe_relaxation", p.ppe_relaxation, "0 < ppe_relaxation <= 1");
   MPSFLUME_CHECK_RANGE(comm, p.ppe_compressibility >= 0 && p.ppe_compressibility < 1e-3, "-ppe_compressibility", p.ppe_compressibility, "0 <= ppe_compressibility < 1e-3");
   MPSFLUME_CHECK_RANGE(comm, p.neighbor_skin >= 0 && p.neighbor_skin <= 2, "-neighbor_skin", p.neighbor_skin, "0 <= neighbor_skin <= 2");
+  MPSFLUME_CHECK_RANGE(comm, p.max_particles >= 1, "-max_particles", p.max_particles, "max_particles >= 1");
   PetscFunctionReturn(0);
 }
 
@@ -64,6 +62,7 @@ PetscErrorCode read_time_params(MPI_Comm comm, TimeParams &p) {
   MPSFLUME_CHECK_RANGE(comm, p.end_time > 0 && std::isfinite(p.end_time), "-end_time", p.end_time, "end_time > 0");
   MPSFLUME_CHECK_RANGE(comm, p.courant > 0 && p.courant <= 1, "-courant", p.courant, "0 < courant <= 1");
   MPSFLUME_CHECK_RANGE(comm, p.dt_max > 0 && std::isfinite(p.dt_max), "-dt_max", p.dt_max, "dt_max > 0");
+  // dt_max >= dt_min is checked on dt_min, the key a user lowers to let a run go on.
   MPSFLUME_CHECK_RANGE(comm, p.dt_min > 0 && p.dt_min <= p.dt_max, "-dt_min", p.dt_min, "0 < dt_min <= dt_max");
   MPSFLUME_CHECK_RANGE(comm, p.max_steps >= -1, "-max_steps", p.max_steps, "-1 or >= 0");
   PetscFunctionReturn(0);
@@ -145,6 +144,17 @@ PetscErrorCode read_checkpoint_params(MPI_Comm comm, CheckpointParams &p) {
   MPSFLUME_CHECK_RANGE(comm, p.interval >= 0 && std::isfinite(p.interval), "-checkpoint_interval", p.interval, "checkpoint_interval >= 0");
   MPSFLUME_CHECK_RANGE(comm, p.wall_interval >= 0 && std::isfinite(p.wall_interval), "-checkpoint_wall_interval", p.wall_interval, "checkpoint_wall_interval >= 0");
   PetscCheck(!restart_set || path[0] != '\0', comm, PETSC_ERR_ARG_WRONG, "Option -restart needs a checkpoint file name");
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode check_particle_budget(MPI_Comm comm, const MpsParams &mps, double width, double height, const char *what) {
+  PetscFunctionBeginUser;
+  // In double: the count of a mistyped case may exceed every integer type.
+  const double nodes = (width / mps.d0 + 1) * (height / mps.d0 + 1);
+  PetscCheck(std::isfinite(nodes) && nodes <= static_cast<double>(mps.max_particles), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "The %s, %g m x %g m with walls and dummy rows, needs about %.3g particles at -d0 %g, more than "
+             "-max_particles %" PetscInt_FMT ": use a larger -d0, a smaller geometry, or raise -max_particles",
+             what, width, height, nodes, mps.d0, mps.max_particles);
   PetscFunctionReturn(0);
 }
 

@@ -30,6 +30,7 @@ struct MpsParams {
   double ppe_relaxation = 0.5;      // gamma: source term multiplied by it (stabilisation, not in the paper)
   double ppe_compressibility = 0.45e-9;  // kappa (1/Pa): rho kappa / dt^2 added to each diagonal
   double neighbor_skin = 0.5;   // extra search radius (units of d0) covering one step's motion
+  PetscInt max_particles = 100000000;  // guard against a geometry far too large for d0
 };
 
 struct TimeParams {
@@ -81,5 +82,10 @@ PetscErrorCode read_tank_params(MPI_Comm comm, bool dam_break, TankParams &p);
 PetscErrorCode read_wall_params(MPI_Comm comm, const MpsParams &mps, WallParams &p);
 PetscErrorCode read_decomposition_params(MPI_Comm comm, DecompositionParams &p);
 PetscErrorCode read_checkpoint_params(MPI_Comm comm, CheckpointParams &p);
+
+// Collective. Raises an error when a lattice of spacing d0 over width x height (m) would hold
+// more than -max_particles nodes, before any loop over it or any integer conversion of its
+// size: a mistyped d0 or length must end in a message, not in hours of set-up or an overflow.
+PetscErrorCode check_particle_budget(MPI_Comm comm, const MpsParams &mps, double width, double height, const char *what);
 
 }  // namespace mpsflume

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "core/check_range.hpp"
+
 namespace mpsflume {
 
 PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
@@ -19,10 +21,12 @@ PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
   PetscOptionsEnd();
   p.type = types[which];
   p.allow_breaking = allow == PETSC_TRUE;
-  PetscCheck(p.height >= 0 && std::isfinite(p.height), comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -wave_height = %g is out of range: allowed >= 0", p.height);
-  PetscCheck(p.height_offshore >= 0 && std::isfinite(p.height_offshore), comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -wave_height_offshore = %g is out of range: allowed >= 0", p.height_offshore);
-  PetscCheck(p.period > 0 && std::isfinite(p.period), comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -wave_period = %g is out of range: allowed > 0", p.period);
-  PetscCheck(p.ramp_periods >= 0 && p.ramp_periods <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -wave_ramp_periods = %g is out of range: allowed 0 to 10", p.ramp_periods);
+  MPSFLUME_CHECK_RANGE(comm, p.height >= 0 && std::isfinite(p.height), "-wave_height", p.height, "wave_height >= 0");
+  MPSFLUME_CHECK_RANGE(comm, p.height_offshore >= 0 && std::isfinite(p.height_offshore), "-wave_height_offshore", p.height_offshore,
+                       "wave_height_offshore >= 0");
+  MPSFLUME_CHECK_RANGE(comm, p.period > 0 && std::isfinite(p.period), "-wave_period", p.period, "wave_period > 0");
+  MPSFLUME_CHECK_RANGE(comm, p.ramp_periods >= 0 && p.ramp_periods <= 10, "-wave_ramp_periods", p.ramp_periods,
+                       "0 <= wave_ramp_periods <= 10");
   PetscCheck(p.type == "none" || p.height > 0 || p.height_offshore > 0, comm, PETSC_ERR_ARG_WRONG, "Option -wave_type %s needs -wave_height or -wave_height_offshore > 0", p.type.c_str());
   PetscFunctionReturn(0);
 }
