@@ -11,6 +11,7 @@
 #include "boundary/surface_gauges.hpp"
 #include "cases/tank_case.hpp"
 #include "core/check_range.hpp"
+#include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
 #include "mps/permeable_drag.hpp"
 #include "waves/cnoidal_wave.hpp"
@@ -363,7 +364,7 @@ PetscErrorCode Simulation::mark_permeable_owned() {
 PetscErrorCode Simulation::record_probes() {
   PetscFunctionBeginUser;
   if (case_type_ != "flume" || t_ + 1e-12 < next_probe_) PetscFunctionReturn(0);
-  while (next_probe_ <= t_ + 1e-12) next_probe_ += probe_interval_;
+  next_probe_ = advance_schedule(next_probe_, probe_interval_, t_ + 1e-12);
   if (!gauge_x_.empty()) {
     PetscCall(measure_surface_elevation(comm_, p_, gauge_x_, mps_.d0, gauge_eta_, &layout_));
     if (rank_ == 0 && gauge_csv_) {
@@ -606,7 +607,7 @@ PetscErrorCode Simulation::write_output() {
   PetscCallMPI(MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, comm_));
   PetscCall(xdmf_->add(comm_, name, t_, n_global));
   ++stats_.outputs;
-  while (next_output_ <= t_ + 1e-12 * time_.end_time) next_output_ += out_.output_interval;
+  next_output_ = advance_schedule(next_output_, out_.output_interval, t_ + 1e-12 * time_.end_time);
   PetscCall(PetscLogEventEnd(ev_.output, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "core/schedule.hpp"
 #include "io/hdf5_particles.hpp"
 
 namespace mpsflume {
@@ -291,7 +292,7 @@ PetscErrorCode CheckpointSchedule::due(MPI_Comm comm, double t, bool *due) {
 
 void CheckpointSchedule::written(double t) {
   if (params_.interval > 0)
-    while (next_time_ <= t * (1.0 + 1e-12)) next_time_ += params_.interval;
+    next_time_ = advance_schedule(next_time_, params_.interval, t * (1.0 + 1e-12));
   last_wall_ = MPI_Wtime();
 }
 

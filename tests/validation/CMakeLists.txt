@@ -12,3 +12,11 @@ mpsflume_validation(hydrostatic_pressure_matches_rho_g_depth hydrostatic_check.p
 mpsflume_validation(dam_break_front_matches_martin_moyce dam_break_check.py 2 900)
 mpsflume_validation(bad_input_stops_before_any_work bad_input_check.py 1 120)
 mpsflume_validation(cnoidal_wave_matches_theory_at_uniform_depth cnoidal_uniform_check.py 2 900)
+
+# A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4
+# at a time on the 2 cores it reserves; the seed differs per run and is printed.
+add_test(NAME mutated_case_files_never_crash_or_hang
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_input_check.py --exe ${MPSFLUME_EXE}
+                 --np 4 --count 200 --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(mutated_case_files_never_crash_or_hang PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 900
+                     PROCESSORS 2 LABELS "validation;fuzz")
