@@ -265,9 +265,13 @@ PetscErrorCode Simulation::choose_time_step() {
   double dt = time_.dt_max;
   if (umax > 0.0) dt = std::min(dt, time_.courant * mps_.d0 / umax);
   if (mps_.neighbor_skin > 0.0 && umax > 0.0) dt = std::min(dt, 0.45 * mps_.neighbor_skin * mps_.d0 / (umax + mps_.gravity * dt));
-  PetscCheck(dt >= time_.dt_min, comm_, PETSC_ERR_NOT_CONVERGED,
-             "The time step collapsed to %g s at step %" PetscInt_FMT ", t = %g s (max speed %g m/s), below -dt_min %g s",
-             dt, step_, t_, umax, time_.dt_min);
+  if (!(dt >= time_.dt_min)) {
+    char cause[256];
+    PetscCall(PetscSNPrintf(cause, sizeof cause, "The time step collapsed to %g s, below -dt_min %g s (max speed %g m/s; the fastest particle is reported)",
+                            dt, time_.dt_min, umax));
+    PetscCall(stop_at_extreme(PETSC_ERR_NOT_CONVERGED, cause, [this](std::size_t i) {
+      return is_fluid(p_.kind[i]) ? p_.u[i] * p_.u[i] + p_.v[i] * p_.v[i] : -1.0; }, step_ + 1, t_));
+  }
   // Land exactly on the end time.
   if (t_ + dt > time_.end_time) dt = std::max(time_.end_time - t_, time_.dt_min);
   dt_ = dt;
@@ -431,7 +435,17 @@ PetscErrorCode Simulation::assemble_ppe() {
 
 PetscErrorCode Simulation::solve_ppe() {
   PetscFunctionBeginUser;
-  PetscCall(ppe_.solve(p_, step_, solve_stats_, ev_.ppe_setup, ev_.ppe_solve));
+  bool converged = true;
+  PetscCall(ppe_.solve(p_, step_, solve_stats_, ev_.ppe_setup, ev_.ppe_solve, &converged));
+  if (!converged) {
+    char cause[320];
+    PetscCall(PetscSNPrintf(cause, sizeof cause, "The pressure Poisson solve failed: %s after %" PetscInt_FMT
+                            " iterations (residual norm %g); try a smaller -dt_max or -courant, or another -ksp_type/-pc_type "
+                            "(the most compressed fluid particle is reported)",
+                            KSPConvergedReasons[solve_stats_.reason], solve_stats_.iterations, (double)solve_stats_.residual_norm));
+    PetscCall(stop_at_extreme(PETSC_ERR_NOT_CONVERGED, cause, [this](std::size_t i) {
+      return is_fluid(p_.kind[i]) ? p_.n[i] : -1.0; }, step_ + 1, t_));
+  }
   if (mps_.clip_negative_pressure)
     for (std::size_t i = 0; i < p_.n_owned; ++i) p_.p[i] = std::max(p_.p[i], 0.0);
   stats_.last_ppe_iterations = solve_stats_.iterations;
@@ -501,36 +515,27 @@ PetscErrorCode Simulation::keep_fluid_off_walls() {
 
 PetscErrorCode Simulation::check_state() {
   PetscFunctionBeginUser;
-  // The first bad particle on each rank is reported by that rank; all ranks then stop.
+  // The first bad particle of each rank is a candidate; all ranks then stop together.
+  // 1: non-finite, 2: out of the domain; the lowest code found anywhere names the cause.
   std::int64_t bad = -1;
-  const char *why = "";
+  int local = 3, cause = 3;
   for (std::size_t i = 0; i < p_.n_owned && bad < 0; ++i) {
     if (!std::isfinite(p_.x[i]) || !std::isfinite(p_.y[i]) || !std::isfinite(p_.u[i]) || !std::isfinite(p_.v[i]) ||
         !std::isfinite(p_.p[i])) {
       bad = static_cast<std::int64_t>(i);
-      why = "a non-finite position, velocity or pressure";
+      local = 1;
     } else if (!geometry_.box.contains(p_.x[i], p_.y[i])) {
       bad = static_cast<std::int64_t>(i);
-      why = "left the domain";
+      local = 2;
     }
   }
-  int local = bad >= 0 ? 1 : 0, any = 0;
-  PetscCallMPI(MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, comm_));
-  if (!any) PetscFunctionReturn(0);
-  if (bad >= 0) {
-    const std::size_t i = static_cast<std::size_t>(bad);
-    PetscCall(PetscSynchronizedFPrintf(comm_, PETSC_STDERR,
-                                       "[rank %d] step %" PetscInt_FMT ", t = %g s: particle id %lld (%s) at (%g, %g) with "
-                                       "velocity (%g, %g) and pressure %g: %s\n",
-                                       rank_, step_, t_, (long long)p_.id[i], i < p_.n_owned ? "owned" : "ghost",
-                                       p_.x[i], p_.y[i], p_.u[i], p_.v[i], p_.p[i], why));
-  }
-  PetscCall(PetscSynchronizedFlush(comm_, PETSC_STDERR));
-  const std::string diag = (fs::path(out_.output_dir) / "diagnostic_final.h5").string();
-  PetscCall(write_particles_h5(comm_, diag, p_, t_, step_, dt_, options_text_));
-  SETERRQ(comm_, PETSC_ERR_FP,
-          "The run became invalid at step %" PetscInt_FMT " (t = %g s); the state was written to %s for inspection",
-          step_, t_, diag.c_str());
+  PetscCallMPI(MPI_Allreduce(&local, &cause, 1, MPI_INT, MPI_MIN, comm_));
+  if (cause == 3) PetscFunctionReturn(0);
+  PetscCall(stop_with_diagnostic(PETSC_ERR_FP,
+                                 cause == 1 ? "A particle has a non-finite position, velocity or pressure"
+                                            : "A particle left the domain",
+                                 local == cause ? bad : -1, step_, t_));
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode Simulation::prepare_output_dir() {

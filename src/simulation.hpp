@@ -2,6 +2,8 @@
 // The run: set-up from the options database, the time loop, output and the summary.
 // step() is the paper's section 2.3 top to bottom, one named call per phase.
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,6 +74,14 @@ class Simulation {
   PetscErrorCode correct();
   PetscErrorCode keep_fluid_off_walls();
   PetscErrorCode check_state();
+  // Collective. How a run that has gone wrong stops (simulation_failure.cpp): the rank holding
+  // owned particle `local` (-1 elsewhere) reports it with `step` and `t`, the state goes to
+  // diagnostic_final.h5, and every rank returns the same error `code` naming `cause`.
+  PetscErrorCode stop_with_diagnostic(PetscErrorCode code, const std::string &cause, std::int64_t local, PetscInt step,
+                                      double t);
+  // Collective. As above, for the owned particle with the globally largest `score`.
+  PetscErrorCode stop_at_extreme(PetscErrorCode code, const std::string &cause,
+                                 const std::function<double(std::size_t)> &score, PetscInt step, double t);
   PetscErrorCode move_wavemaker();
   PetscErrorCode mark_permeable_owned();
   PetscErrorCode record_probes();

@@ -90,7 +90,10 @@ PetscErrorCode compact_handler(MPI_Comm comm, int line, const char *fun, const c
     char where[32] = "";
     if (!collective && world_size > 1) std::snprintf(where, sizeof where, "[rank %d] ", world_rank);
     std::fprintf(stderr, "%smpsflume error: %s\n", where, text.c_str());
-    std::fprintf(stderr, "%s  (%s, PETSc error code %d)\n", where, kind ? kind : "error", static_cast<int>(n));
+    if (kind)
+      std::fprintf(stderr, "%s  (%s, PETSc error code %d)\n", where, kind, static_cast<int>(n));
+    else
+      std::fprintf(stderr, "%s  (PETSc error code %d)\n", where, static_cast<int>(n));
     std::fprintf(stderr, "%s  at %s() %s:%d\n", where, fun ? fun : "?", short_path(file), line);
   } else if (s.printing) {
     char where[32] = "";

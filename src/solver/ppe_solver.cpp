@@ -33,7 +33,7 @@ PetscErrorCode PpeSolver::assemble(const Particles &p, const NeighborList &list,
 }
 
 PetscErrorCode PpeSolver::solve(Particles &p, PetscInt step, PpeSolveStats &stats, PetscLogEvent setup_event,
-                                PetscLogEvent solve_event) {
+                                PetscLogEvent solve_event, bool *converged) {
   PetscFunctionBeginUser;
   // The preconditioner and work vectors are tied to the old layout, on every rank.
   int changed = last_local_rows_ != rows_.n_rows ? 1 : 0, any_changed = 0;
@@ -63,6 +63,11 @@ PetscErrorCode PpeSolver::solve(Particles &p, PetscInt step, PpeSolveStats &stat
   PetscCall(KSPGetConvergedReason(ksp_, &reason));
   PetscCall(KSPGetIterationNumber(ksp_, &stats.iterations));
   PetscCall(KSPGetResidualNorm(ksp_, &stats.residual_norm));
+  stats.reason = reason;
+  if (converged) {
+    *converged = reason > 0;
+    if (!*converged) PetscFunctionReturn(0);
+  }
   PetscCheck(reason > 0, comm_, PETSC_ERR_NOT_CONVERGED,
              "Pressure Poisson solve failed at step %" PetscInt_FMT ": %s after %" PetscInt_FMT
              " iterations (residual norm %g). Try a smaller -dt_max or -courant, or another -ksp_type/-pc_type.",

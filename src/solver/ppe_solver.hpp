@@ -12,6 +12,7 @@ namespace mpsflume {
 struct PpeSolveStats {
   PetscInt iterations = 0;
   PetscReal residual_norm = 0.0;
+  KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
 };
 
 class PpeSolver {
@@ -29,9 +30,12 @@ class PpeSolver {
                           const PpeCoefficients &k);
   // Collective. Solves, starting from the pressures in p, and writes owned pressures
   // back. The preconditioner set-up and the iterations are logged as separate events.
-  // A diverged or stalled solve is an error that names the step and the reason.
+  // A diverged or stalled solve (KSP's reason <= 0, e.g. the -ksp_max_it limit) leaves the
+  // pressures as they were; it is an error that names the step and the reason, unless
+  // `converged` is given: then *converged is false and the caller reports it (the reason is
+  // in stats). The reason is the same on every rank.
   PetscErrorCode solve(Particles &p, PetscInt step, PpeSolveStats &stats, PetscLogEvent setup_event,
-                       PetscLogEvent solve_event);
+                       PetscLogEvent solve_event, bool *converged = nullptr);
 
   const RowNumbering &rows() const { return rows_; }
   Mat matrix() const { return A_; }
