@@ -7,6 +7,7 @@
 
 #include "core/error_report.hpp"
 #include "core/stop_signal.hpp"
+#include "io/hdf5_particles.hpp"
 #include "simulation.hpp"
 
 static const char help[] =
@@ -86,6 +87,7 @@ int main(int argc, char **argv) {
   if (init) return exit_status_of_error(init);
   bool stopped_on_signal = false;
   const PetscErrorCode ierr = run_main(argc, argv, &stopped_on_signal);
+  if (ierr) mpsflume::shut_down_hdf5();
   // A failed run exits non-zero through PETSc's error path; finalize either way.
   const PetscErrorCode fin = PetscFinalize();
   if (ierr) return exit_status_of_error(ierr);

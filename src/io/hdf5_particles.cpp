@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <utility>
 #include <vector>
 
@@ -276,6 +277,45 @@ PetscErrorCode open_field(hid_t group, const OutputField &f, H5Handle &dset, H5H
   PetscFunctionReturn(0);
 }
 
+// A write that fails for want of space leaves HDF5 1.10 with a file it can neither flush nor
+// close, and it crashes when it tries again at MPI_Finalize (see shut_down_hdf5). A full disk,
+// the usual cause, is therefore caught before the file is created: rank 0 compares the space
+// left with the file's size (particle rows, the state, the options text) plus a margin for
+// HDF5's metadata. A disk filled by someone else during the write can still fail late.
+PetscErrorCode check_free_space(MPI_Comm comm, const std::string &path, const Particles &p,
+                                const std::string &options_text, const H5State *state) {
+  PetscFunctionBeginUser;
+  std::int64_t n_local = static_cast<std::int64_t>(p.n_owned), n_global = 0;
+  PetscCallMPI(MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, comm));
+  PetscMPIInt rank;
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  double need = 0, have = -1;
+  if (rank == 0) {
+    std::size_t row = 0;
+    for (const OutputField &f : output_fields()) row += static_cast<std::size_t>(f.components) * field_type_size(f.type);
+    need = static_cast<double>(n_global) * row + 2.0 * options_text.size() + 64.0 * 1024;
+    if (state) {
+      for (const auto &[name, v] : state->real_arrays) need += 8.0 * v.size() + 1024;
+      for (const auto &[name, v] : state->int_arrays) need += 8.0 * v.size() + 1024;
+      need += 256.0 * (state->reals.size() + state->ints.size() + state->strings.size());
+      for (const auto &[name, v] : state->strings) need += v.size();
+    }
+    std::error_code ec;
+    const std::filesystem::path dir = std::filesystem::path(path).has_parent_path() ? std::filesystem::path(path).parent_path()
+                                                                                     : std::filesystem::path(".");
+    const auto info = std::filesystem::space(dir, ec);
+    if (!ec) have = static_cast<double>(info.available);
+  }
+  PetscCallMPI(MPI_Bcast(&have, 1, MPI_DOUBLE, 0, comm));
+  PetscCallMPI(MPI_Bcast(&need, 1, MPI_DOUBLE, 0, comm));
+  PetscCheck(have < 0 || have >= need, comm, PETSC_ERR_FILE_WRITE,
+             "Not enough space to write %s: %.0f bytes left on its file system, the file needs about %.0f; "
+             "earlier outputs and checkpoints are complete. Free space or choose another -output_dir, then continue "
+             "with -restart from the newest checkpoint",
+             path.c_str(), have, need);
+  PetscFunctionReturn(0);
+}
+
 }  // namespace
 
 PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const Particles &p,
@@ -283,6 +323,7 @@ PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const 
                                   const std::string &options_text, const H5State *state) {
   PetscFunctionBeginUser;
   const std::string tmp = path + ".tmp";
+  PetscCall(check_free_space(comm, path, p, options_text, state));
   PetscCall(write_file(comm, tmp, p, time, step, dt, options_text, state));
 
   // H5Fclose is collective, but the barrier makes explicit that no rank may still be
@@ -470,6 +511,12 @@ PetscErrorCode read_state_h5(MPI_Comm comm, const std::string &path, H5State &st
   PetscCall(fapl.close());
   state = std::move(s);
   PetscFunctionReturn(0);
+}
+
+void shut_down_hdf5() {
+  // HDF5's own report of the failed flush was printed with the error; another would repeat it.
+  (void)H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  (void)H5close();
 }
 
 }  // namespace mpsflume

@@ -66,4 +66,11 @@ PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, st
 // Collective on comm. Every rank reads the whole /state group (it is small).
 PetscErrorCode read_state_h5(MPI_Comm comm, const std::string &path, H5State &state);
 
+// Not collective; call before PetscFinalize (MPI_Finalize) after an error. A file whose write
+// failed (a full disk) cannot be closed: HDF5 keeps it open and closes it from MPI_Finalize,
+// after the communicator it uses is gone, and crashes there (HDF5 1.10, H5F__close_cb).
+// Shutting HDF5 down while MPI is still up closes such files safely; their content is lost,
+// which is why every file is written under a .tmp name first.
+void shut_down_hdf5();
+
 }  // namespace mpsflume
