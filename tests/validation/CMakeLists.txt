@@ -11,6 +11,7 @@ endfunction()
 mpsflume_validation(hydrostatic_pressure_matches_rho_g_depth hydrostatic_check.py 1 600)
 mpsflume_validation(dam_break_front_matches_martin_moyce dam_break_check.py 2 900)
 mpsflume_validation(bad_input_stops_before_any_work bad_input_check.py 1 120)
+mpsflume_validation(failing_runs_stop_clearly_and_keep_earlier_output run_failure_check.py 2 600)
 mpsflume_validation(cnoidal_wave_matches_theory_at_uniform_depth cnoidal_uniform_check.py 2 900)
 
 # A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4

@@ -1,0 +1,139 @@
+"""A run that goes wrong stops clearly, in the step it happens, and keeps what it wrote.
+
+Cases, each on the dam break at d0 = 0.01 m (632 particles), with a snapshot every step and a
+checkpoint every 2 steps so that earlier files exist when the failure comes:
+
+- runtime failures (a table): the Poisson solve hitting -ksp_max_it 1 under an unreachable
+  -ksp_rtol (step 1, also on 2 ranks: all ranks must leave together); the time step falling
+  below a -dt_min set just under dt_max with a tiny -courant (step 6: dt = courant d0 / umax
+  drops below 0.0005 s once umax passes 0.02 m/s); a particle leaving the domain after one
+  0.05 s step from rest (it falls 12 mm, past the wall and dummy rows);
+  a NaN entering the Poisson system from a -viscosity of 1e308 (step 2). Each must exit with
+  a positive status other than 75, name the cause, the step, the rank and a particle, write
+  diagnostic_final.h5 at the failing step, and leave every earlier snapshot and checkpoint
+  complete (no .tmp left) and readable with the full particle count.
+- a failed write: a full file system (a 400 kB tmpfs, when this machine lets us mount one)
+  and, everywhere, a checkpoint's temporary name taken by a directory. The run must end with
+  a clear error and the previous checkpoint must stay intact.
+- legal but senseless cases: no water (refused before any work, naming the key) and fewer
+  fluid particles than ranks (2 fluid particles on 4 ranks: must run to the end).
+"""
+import glob
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+
+import run_case
+
+args = run_case.parse_args(__doc__)
+case = os.path.join(run_case.ROOT, "input", "dam_break.yaml")
+base = ["-d0", "0.01", "-output_interval", "0.0005", "-checkpoint_interval", "0.001"]
+failures = []
+N = 632
+
+
+def run(name, opts, np=1, timeout=300):
+    out = os.path.join(args.workdir, "failure_" + name)
+    if os.path.isdir(out):
+        shutil.rmtree(out)
+    cmd = ([args.mpiexec, "-n", str(np)] if np > 1 else []) + [args.exe, "-options_file_yaml", case,
+                                                               "-output_dir", out] + opts
+    try:
+        res = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return out, None, "timed out (a hang)"
+    return out, res.returncode, res.stdout + res.stderr
+
+
+def readable(path, n=N):
+    try:
+        with h5py.File(path, "r") as f:
+            return f["particles/position"].shape == (n, 2) and f["particles/id"][:].size == n
+    except (OSError, KeyError):
+        return False
+
+
+def earlier_files_intact(out, before_step):
+    """Every snapshot and checkpoint of a step before the failure reads back whole."""
+    files = sorted(glob.glob(os.path.join(out, "step_*.h5")) + glob.glob(os.path.join(out, "checkpoint_*.h5")))
+    files = [f for f in files if int(os.path.basename(f).split("_")[1].split(".")[0]) < before_step]
+    tmp = glob.glob(os.path.join(out, "*.tmp"))
+    return files, all(readable(f) for f in files) and not tmp and os.path.exists(os.path.join(out, "step_000000.h5"))
+
+
+def clear_exit(rc):
+    # Positive, and never 75 (reserved for "checkpointed on signal"); 134/139 are signals via a shell.
+    return rc is not None and rc > 0 and rc != 75 and rc not in (134, 139)
+
+
+table = [
+    ("ppe", ["-ksp_max_it", "1", "-ksp_rtol", "1e-14"], 1, 1, "The pressure Poisson solve failed: DIVERGED_ITS"),
+    ("ppe_2ranks", ["-ksp_max_it", "1", "-ksp_rtol", "1e-14"], 2, 1, "The pressure Poisson solve failed: DIVERGED_ITS"),
+    ("dt_min", ["-courant", "0.001", "-dt_min", "0.0005"], 1, 6, "The time step collapsed"),
+    ("left_domain", ["-dt_max", "0.05", "-dt_min", "1e-9"], 1, 1, "A particle left the domain"),
+    ("nan", ["-viscosity", "1e308"], 1, 2, "DIVERGED_NANORINF"),
+]
+for name, opts, np, step, cause in table:
+    out, rc, text = run(name, base + opts + ["-max_steps", "20"], np)
+    diag = os.path.join(out, "diagnostic_final.h5")
+    diag_ok = False
+    if readable(diag):
+        with h5py.File(diag, "r") as f:
+            # The diagnostic holds the state the failing step left: that step, or the one before
+            # it where the failure is found inside the step (solve, time step).
+            diag_ok = int(f.attrs["step"]) in (step, step - 1)
+    files, intact = earlier_files_intact(out, step)
+    named = cause in text and ("at step %d " % step) in text and "particle id" in text and "rank" in text
+    run_case.check(clear_exit(rc) and named and diag_ok and intact and not os.path.exists(os.path.join(out, "summary.json")),
+                   "%s on %d rank(s): exit %s, names cause/step/rank/particle: %s, diagnostic at step %d: %s, "
+                   "%d earlier files intact: %s" % (name, np, rc, named, step, diag_ok, len(files), intact), failures)
+    if not named:
+        print(text[-3000:])
+
+# A failed checkpoint write: its temporary name is taken by a non-empty directory.
+out = os.path.join(args.workdir, "failure_write_blocked")
+if os.path.isdir(out):
+    shutil.rmtree(out)
+os.makedirs(os.path.join(out, "checkpoint_000004.h5.tmp", "blocker"))
+_, rc, text = run("write_blocked_unused", base + ["-max_steps", "10", "-output_dir", out, "-output_overwrite"])
+ckpt = os.path.join(out, "checkpoint_000002.h5")
+run_case.check(clear_exit(rc) and "H5Fcreate" in text and readable(ckpt)
+               and not os.path.exists(os.path.join(out, "checkpoint_000004.h5")),
+               "checkpoint write into a blocked name: exit %s, clear error: %s, previous checkpoint intact: %s"
+               % (rc, "H5Fcreate" in text, readable(ckpt)), failures)
+
+# A full file system: a tiny tmpfs where this machine allows a mount (root outside an
+# unprivileged container); otherwise this case is skipped and says so.
+mnt = os.path.join(args.workdir, "failure_tmpfs")
+os.makedirs(mnt, exist_ok=True)
+subprocess.run(["umount", mnt], capture_output=True)
+mounted = subprocess.run(["mount", "-t", "tmpfs", "-o", "size=400k", "tmpfs", mnt], capture_output=True).returncode == 0
+if mounted:
+    try:
+        out = os.path.join(mnt, "run")
+        _, rc, text = run("tmpfs_unused", base + ["-max_steps", "100", "-output_dir", out])
+        ckpts = sorted(glob.glob(os.path.join(out, "checkpoint_*.h5")))
+        ok = clear_exit(rc) and "Not enough space" in text and ckpts and all(readable(c) for c in ckpts)
+        run_case.check(ok, "full file system: exit %s, 'Not enough space' named: %s, %d checkpoint(s) intact"
+                       % (rc, "Not enough space" in text, len(ckpts)), failures)
+    finally:
+        subprocess.run(["umount", mnt], capture_output=True)
+else:
+    print("SKIP full file system: cannot mount a tmpfs here (not root, or an unprivileged container)")
+
+# Legal but senseless: no water at all is refused, naming the key.
+_, rc, text = run("no_water", ["-d0", "0.01", "-case", "tank", "-water_depth", "0", "-max_steps", "3"])
+run_case.check(clear_exit(rc) and "-water_depth = 0. is out of range" in text,
+               "no water: exit %s, names -water_depth" % rc, failures)
+_, rc, text = run("no_fluid_row", ["-d0", "0.01", "-case", "tank", "-water_depth", "0.001", "-max_steps", "3"])
+run_case.check(clear_exit(rc) and "holds no particle" in text,
+               "water shallower than half a spacing: exit %s, says the water holds no particle" % rc, failures)
+# Fewer fluid particles than ranks: a 2 x 1 water body (d0 = 0.1 m) on 4 ranks runs to the end.
+out, rc, text = run("tiny_4ranks", ["-d0", "0.1", "-case", "tank", "-tank_width", "0.2", "-tank_height", "0.2",
+                                    "-water_depth", "0.1", "-max_steps", "5", "-output_interval", "0"], np=4)
+run_case.check(rc == 0 and os.path.exists(os.path.join(out, "summary.json")),
+               "2 fluid particles on 4 ranks: exit %s, completed" % rc, failures)
+sys.exit(1 if failures else 0)
