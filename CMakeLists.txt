@@ -13,6 +13,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 
 option(MPSFLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPSFLUME_WERROR "Treat warnings as errors" OFF)
+# The fuzz test's number of mutated case files; the sanitizer build runs fewer (each run is
+# several times slower there).
+set(MPSFLUME_FUZZ_COUNT 200 CACHE STRING "Mutated case files run by the fuzz test")
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
@@ -35,8 +38,11 @@ target_compile_definitions(mpsflume_core PUBLIC MPSFLUME_VERSION="${PROJECT_VERS
 if(MPSFLUME_WERROR)
   target_compile_options(mpsflume_core PUBLIC -Werror)
 endif()
+# Any undefined behaviour stops the program (no recovery), so that a test run under the
+# sanitizers fails on it instead of printing a line nobody reads.
 if(MPSFLUME_SANITIZE)
-  target_compile_options(mpsflume_core PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_compile_options(mpsflume_core PUBLIC -fsanitize=address,undefined -fno-sanitize-recover=undefined
+                         -fno-omit-frame-pointer)
   target_link_options(mpsflume_core PUBLIC -fsanitize=address,undefined)
 endif()
 

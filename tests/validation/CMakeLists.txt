@@ -18,6 +18,6 @@ mpsflume_validation(cnoidal_wave_matches_theory_at_uniform_depth cnoidal_uniform
 # at a time on the 2 cores it reserves; the seed differs per run and is printed.
 add_test(NAME mutated_case_files_never_crash_or_hang
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_input_check.py --exe ${MPSFLUME_EXE}
-                 --np 4 --count 200 --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
+                 --np 4 --count ${MPSFLUME_FUZZ_COUNT} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(mutated_case_files_never_crash_or_hang PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 900
                      PROCESSORS 2 LABELS "validation;fuzz")
