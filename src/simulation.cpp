@@ -94,7 +94,6 @@ PetscErrorCode Simulation::initialize() {
   Particles restored;
   bool same_layout = false;
   if (!ckpt_.restart.empty()) PetscCall(read_restart_file(restored, &same_layout));
-  PetscCall(prepare_output_dir());
   if (case_type_ == "flume") {
     PetscCall(build_flume_case(comm_, flume_, walls_, mps_, p_, geometry_, layout_));
     for (double x : gauge_x_)
@@ -131,6 +130,9 @@ PetscErrorCode Simulation::initialize() {
   } else {
     PetscCall(build_tank_case(comm_, tank_, walls_, mps_, case_type_ == "dam_break", p_, geometry_));
   }
+  // After the case is built: a geometry the options make impossible is an error before
+  // anything is created on disk.
+  PetscCall(prepare_output_dir());
   const double search_radius = (std::max(mps_.re_density, mps_.re_laplacian) + mps_.neighbor_skin) * mps_.d0;
   PetscCall(decomp_.setup(comm_, decomp_params_, geometry_.box, search_radius));
   if (ckpt_.restart.empty())

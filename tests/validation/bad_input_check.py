@@ -1,7 +1,7 @@
 """Bad input stops the run before any work, with a message naming the cause.
 
 Each row: extra options, text the error must contain. Every run must exit non-zero
-(not by a signal), print the text, and leave the output directory untouched (it is
+(not by a signal), print the text without PETSc's configure line, and leave the output directory untouched (it is
 never created, or an existing earlier run's files stay as they were).
 """
 import os
@@ -13,6 +13,13 @@ import run_case
 
 args = run_case.parse_args(__doc__)
 case = os.path.join(run_case.ROOT, "input", "dam_break.yaml")
+os.makedirs(args.workdir, exist_ok=True)
+malformed = os.path.join(args.workdir, "malformed.yaml")
+with open(malformed, "w") as f:
+    f.write("case: dam_break\nd0: [0.01\n  tank: : 3\n")
+a_file = os.path.join(args.workdir, "a_plain_file")
+with open(a_file, "w") as f:
+    f.write("not a directory")
 bad = [
     (["-bogus_key", "1"], "Unknown option(s): -bogus_key"),
     (["-column_widht", "0.1"], "Unknown option(s): -column_widht"),
@@ -24,6 +31,17 @@ bad = [
     (["-checkpoint_interval", "-1"], "-checkpoint_interval = -1. is out of range"),
     (["-checkpoint_wall_interval", "-5"], "-checkpoint_wall_interval = -5. is out of range"),
     (["-restart", "/nonexistent/checkpoint_000010.h5"], "-restart /nonexistent/checkpoint_000010.h5: no such checkpoint file"),
+    # Wrong types name the key (the compact error handler's rewrite of PETSc's message).
+    (["-d0", "abc"], "Option -d0 = abc has the wrong type: allowed a real number"),
+    (["-max_steps", "1.5"], "Option -max_steps = 1.5 has the wrong type: allowed an integer"),
+    (["-output_overwrite", "maybe"], "Option -output_overwrite = maybe has the wrong type"),
+    (["-d0", "nan"], "-d0 = nan. is out of range"),
+    (["-dt_min", "0.001"], "-dt_min = 0.001 is out of range: allowed 0 < dt_min <= dt_max"),
+    (["-max_particles", "100"], "more than -max_particles 100"),
+    (["-options_file_yaml", "/nonexistent/case.yaml"], "Unable to open YAML option file: /nonexistent/case.yaml"),
+    (["-options_file_yaml", malformed], "YAML parser loading error"),
+    (["-output_dir", a_file], "exists and is not a directory"),
+    (["-output_dir", "/proc/mpsflume_cannot_be_here"], "cannot be created"),
 ]
 failures = []
 for opts, expected in bad:
@@ -33,7 +51,8 @@ for opts, expected in bad:
     cmd = [args.exe, "-options_file_yaml", case, "-output_dir", out, "-max_steps", "1"] + opts
     res = subprocess.run(cmd, capture_output=True, text=True)
     text = res.stdout + res.stderr
-    ok = res.returncode > 0 and expected in text and not os.path.exists(out)
+    # Compact errors: PETSc's configure line is not printed.
+    ok = res.returncode > 0 and expected in text and not os.path.exists(out) and "Configure options" not in text
     run_case.check(ok, "%s: exit %d, message names the cause: %s, no output written: %s"
                    % (" ".join(opts), res.returncode, expected in text, not os.path.exists(out)), failures)
 
