@@ -15,6 +15,7 @@ checkpoint every 2 steps so that earlier files exist when the failure comes:
 - a failed write: a full file system (a 400 kB tmpfs, when this machine lets us mount one)
   and, everywhere, a checkpoint's temporary name taken by a directory. The run must end with
   a clear error and the previous checkpoint must stay intact.
+- an existing -output_dir that cannot be written (a read-only tmpfs, where mounts work).
 - legal but senseless cases: no water (refused before any work, naming the key) and fewer
   fluid particles than ranks (2 fluid particles on 4 ranks: must run to the end).
 """
@@ -121,8 +122,16 @@ if mounted:
                        % (rc, "Not enough space" in text, len(ckpts)), failures)
     finally:
         subprocess.run(["umount", mnt], capture_output=True)
+    # An existing but unwritable -output_dir (root writes anywhere else): a read-only mount.
+    subprocess.run(["mount", "-t", "tmpfs", "-o", "ro,size=64k", "tmpfs", mnt], capture_output=True, check=True)
+    try:
+        _, rc, text = run("readonly_unused", ["-d0", "0.01", "-max_steps", "1", "-output_dir", mnt])
+        run_case.check(clear_exit(rc) and "is not writable" in text,
+                       "read-only -output_dir: exit %s, says it is not writable" % rc, failures)
+    finally:
+        subprocess.run(["umount", mnt], capture_output=True)
 else:
-    print("SKIP full file system: cannot mount a tmpfs here (not root, or an unprivileged container)")
+    print("SKIP full and read-only file systems: cannot mount a tmpfs here (not root, or an unprivileged container)")
 
 # Legal but senseless: no water at all is refused, naming the key.
 _, rc, text = run("no_water", ["-d0", "0.01", "-case", "tank", "-water_depth", "0", "-max_steps", "3"])
