@@ -12,6 +12,8 @@
 
 #include "boundary/surface_gauges.hpp"
 #include "cases/tank_case.hpp"
+#include "core/check_range.hpp"
+#include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
 #include "mps/permeable_drag.hpp"
 #include "waves/cnoidal_wave.hpp"
@@ -71,10 +73,10 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
     PetscCall(PetscOptionsInt("-breaker_min_cells", "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr, breaker_min_cells_, &breaker_min_cells_, nullptr));
     PetscOptionsEnd();
     if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
-    PetscCheck(probe_interval_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -probe_interval = %g is out of range: allowed > 0", probe_interval_);
-    PetscCheck(breaker_cell_ >= 1 && breaker_cell_ <= 10, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_cell = %g is out of range: allowed 1 <= breaker_cell <= 10", breaker_cell_);
-    PetscCheck(breaker_window_ > 0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_window = %g is out of range: allowed > 0", breaker_window_);
-    PetscCheck(breaker_min_cells_ >= 1, comm, PETSC_ERR_ARG_OUTOFRANGE, "Option -breaker_min_cells = %d is out of range: allowed >= 1", (int)breaker_min_cells_);
+    MPSFLUME_CHECK_RANGE(comm, probe_interval_ > 0 && std::isfinite(probe_interval_), "-probe_interval", probe_interval_, "probe_interval > 0");
+    MPSFLUME_CHECK_RANGE(comm, breaker_cell_ >= 1 && breaker_cell_ <= 10, "-breaker_cell", breaker_cell_, "1 <= breaker_cell <= 10");
+    MPSFLUME_CHECK_RANGE(comm, breaker_window_ > 0 && std::isfinite(breaker_window_), "-breaker_window", breaker_window_, "breaker_window > 0");
+    MPSFLUME_CHECK_RANGE(comm, breaker_min_cells_ >= 1, "-breaker_min_cells", breaker_min_cells_, "breaker_min_cells >= 1");
   }
   c_ = make_mps_constants(mps_);
   PetscCall(ppe_.create(comm));
@@ -94,7 +96,6 @@ PetscErrorCode Simulation::initialize() {
   Particles restored;
   bool same_layout = false;
   if (!ckpt_.restart.empty()) PetscCall(read_restart_file(restored, &same_layout));
-  PetscCall(prepare_output_dir());
   if (case_type_ == "flume") {
     PetscCall(build_flume_case(comm_, flume_, walls_, mps_, p_, geometry_, layout_));
     for (double x : gauge_x_)
@@ -131,6 +132,9 @@ PetscErrorCode Simulation::initialize() {
   } else {
     PetscCall(build_tank_case(comm_, tank_, walls_, mps_, case_type_ == "dam_break", p_, geometry_));
   }
+  // After the case is built: a geometry the options make impossible is an error before
+  // anything is created on disk.
+  PetscCall(prepare_output_dir());
   const double search_radius = (std::max(mps_.re_density, mps_.re_laplacian) + mps_.neighbor_skin) * mps_.d0;
   PetscCall(decomp_.setup(comm_, decomp_params_, geometry_.box, search_radius));
   if (ckpt_.restart.empty())
@@ -265,9 +269,13 @@ PetscErrorCode Simulation::choose_time_step() {
   double dt = time_.dt_max;
   if (umax > 0.0) dt = std::min(dt, time_.courant * mps_.d0 / umax);
   if (mps_.neighbor_skin > 0.0 && umax > 0.0) dt = std::min(dt, 0.45 * mps_.neighbor_skin * mps_.d0 / (umax + mps_.gravity * dt));
-  PetscCheck(dt >= time_.dt_min, comm_, PETSC_ERR_NOT_CONVERGED,
-             "The time step collapsed to %g s at step %" PetscInt_FMT ", t = %g s (max speed %g m/s), below -dt_min %g s",
-             dt, step_, t_, umax, time_.dt_min);
+  if (!(dt >= time_.dt_min)) {
+    char cause[256];
+    PetscCall(PetscSNPrintf(cause, sizeof cause, "The time step collapsed to %g s, below -dt_min %g s (max speed %g m/s; the fastest particle is reported)",
+                            dt, time_.dt_min, umax));
+    PetscCall(stop_at_extreme(PETSC_ERR_NOT_CONVERGED, cause, [this](std::size_t i) {
+      return is_fluid(p_.kind[i]) ? p_.u[i] * p_.u[i] + p_.v[i] * p_.v[i] : -1.0; }, step_ + 1, t_));
+  }
   // Land exactly on the end time.
   if (t_ + dt > time_.end_time) dt = std::max(time_.end_time - t_, time_.dt_min);
   dt_ = dt;
@@ -364,7 +372,7 @@ PetscErrorCode Simulation::mark_permeable_owned() {
 PetscErrorCode Simulation::record_probes() {
   PetscFunctionBeginUser;
   if (case_type_ != "flume" || t_ + 1e-12 < next_probe_) PetscFunctionReturn(0);
-  while (next_probe_ <= t_ + 1e-12) next_probe_ += probe_interval_;
+  next_probe_ = advance_schedule(next_probe_, probe_interval_, t_ + 1e-12);
   if (!gauge_x_.empty()) {
     PetscCall(measure_surface_elevation(comm_, p_, gauge_x_, mps_.d0, gauge_eta_, &layout_));
     if (rank_ == 0 && gauge_csv_) {
@@ -431,7 +439,17 @@ PetscErrorCode Simulation::assemble_ppe() {
 
 PetscErrorCode Simulation::solve_ppe() {
   PetscFunctionBeginUser;
-  PetscCall(ppe_.solve(p_, step_, solve_stats_, ev_.ppe_setup, ev_.ppe_solve));
+  bool converged = true;
+  PetscCall(ppe_.solve(p_, step_, solve_stats_, ev_.ppe_setup, ev_.ppe_solve, &converged));
+  if (!converged) {
+    char cause[320];
+    PetscCall(PetscSNPrintf(cause, sizeof cause, "The pressure Poisson solve failed: %s after %" PetscInt_FMT
+                            " iterations (residual norm %g); try a smaller -dt_max or -courant, or another -ksp_type/-pc_type "
+                            "(the most compressed fluid particle is reported)",
+                            KSPConvergedReasons[solve_stats_.reason], solve_stats_.iterations, (double)solve_stats_.residual_norm));
+    PetscCall(stop_at_extreme(PETSC_ERR_NOT_CONVERGED, cause, [this](std::size_t i) {
+      return is_fluid(p_.kind[i]) ? p_.n[i] : -1.0; }, step_ + 1, t_));
+  }
   if (mps_.clip_negative_pressure)
     for (std::size_t i = 0; i < p_.n_owned; ++i) p_.p[i] = std::max(p_.p[i], 0.0);
   stats_.last_ppe_iterations = solve_stats_.iterations;
@@ -501,36 +519,27 @@ PetscErrorCode Simulation::keep_fluid_off_walls() {
 
 PetscErrorCode Simulation::check_state() {
   PetscFunctionBeginUser;
-  // The first bad particle on each rank is reported by that rank; all ranks then stop.
+  // The first bad particle of each rank is a candidate; all ranks then stop together.
+  // 1: non-finite, 2: out of the domain; the lowest code found anywhere names the cause.
   std::int64_t bad = -1;
-  const char *why = "";
+  int local = 3, cause = 3;
   for (std::size_t i = 0; i < p_.n_owned && bad < 0; ++i) {
     if (!std::isfinite(p_.x[i]) || !std::isfinite(p_.y[i]) || !std::isfinite(p_.u[i]) || !std::isfinite(p_.v[i]) ||
         !std::isfinite(p_.p[i])) {
       bad = static_cast<std::int64_t>(i);
-      why = "a non-finite position, velocity or pressure";
+      local = 1;
     } else if (!geometry_.box.contains(p_.x[i], p_.y[i])) {
       bad = static_cast<std::int64_t>(i);
-      why = "left the domain";
+      local = 2;
     }
   }
-  int local = bad >= 0 ? 1 : 0, any = 0;
-  PetscCallMPI(MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, comm_));
-  if (!any) PetscFunctionReturn(0);
-  if (bad >= 0) {
-    const std::size_t i = static_cast<std::size_t>(bad);
-    PetscCall(PetscSynchronizedFPrintf(comm_, PETSC_STDERR,
-                                       "[rank %d] step %" PetscInt_FMT ", t = %g s: particle id %lld (%s) at (%g, %g) with "
-                                       "velocity (%g, %g) and pressure %g: %s\n",
-                                       rank_, step_, t_, (long long)p_.id[i], i < p_.n_owned ? "owned" : "ghost",
-                                       p_.x[i], p_.y[i], p_.u[i], p_.v[i], p_.p[i], why));
-  }
-  PetscCall(PetscSynchronizedFlush(comm_, PETSC_STDERR));
-  const std::string diag = (fs::path(out_.output_dir) / "diagnostic_final.h5").string();
-  PetscCall(write_particles_h5(comm_, diag, p_, t_, step_, dt_, options_text_));
-  SETERRQ(comm_, PETSC_ERR_FP,
-          "The run became invalid at step %" PetscInt_FMT " (t = %g s); the state was written to %s for inspection",
-          step_, t_, diag.c_str());
+  PetscCallMPI(MPI_Allreduce(&local, &cause, 1, MPI_INT, MPI_MIN, comm_));
+  if (cause == 3) PetscFunctionReturn(0);
+  PetscCall(stop_with_diagnostic(PETSC_ERR_FP,
+                                 cause == 1 ? "A particle has a non-finite position, velocity or pressure"
+                                            : "A particle left the domain",
+                                 local == cause ? bad : -1, step_, t_));
+  PetscFunctionReturn(0);
 }
 
 PetscErrorCode Simulation::prepare_output_dir() {
@@ -607,7 +616,7 @@ PetscErrorCode Simulation::write_output() {
   PetscCallMPI(MPI_Allreduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, comm_));
   PetscCall(xdmf_->add(comm_, name, t_, n_global));
   ++stats_.outputs;
-  while (next_output_ <= t_ + 1e-12 * time_.end_time) next_output_ += out_.output_interval;
+  next_output_ = advance_schedule(next_output_, out_.output_interval, t_ + 1e-12 * time_.end_time);
   PetscCall(PetscLogEventEnd(ev_.output, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
