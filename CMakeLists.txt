@@ -16,6 +16,9 @@ option(MPSFLUME_WERROR "Treat warnings as errors" OFF)
 # The fuzz test's number of mutated case files; the sanitizer build runs fewer (each run is
 # several times slower there).
 set(MPSFLUME_FUZZ_COUNT 200 CACHE STRING "Mutated case files run by the fuzz test")
+# A fixed seed keeps CI reproducible; configure with another (or run the script without
+# --seed, which takes the clock) to explore new mutations.
+set(MPSFLUME_FUZZ_SEED 20261213 CACHE STRING "Seed of the fuzz test's mutations")
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)

@@ -16,9 +16,9 @@ mpsflume_validation(slope_runup_is_smaller_on_the_permeable_slope slope_runup_ch
 mpsflume_validation(failing_runs_stop_clearly_and_keep_earlier_output run_failure_check.py 2 600)
 
 # A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4
-# at a time on the 2 cores it reserves; the seed differs per run and is printed.
+# at a time on the 2 cores it reserves; the seed (MPSFLUME_FUZZ_SEED) is printed.
 add_test(NAME mutated_case_files_never_crash_or_hang
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_input_check.py --exe ${MPSFLUME_EXE}
-                 --np 4 --count ${MPSFLUME_FUZZ_COUNT} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
+                 --np 4 --count ${MPSFLUME_FUZZ_COUNT} --seed ${MPSFLUME_FUZZ_SEED} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(mutated_case_files_never_crash_or_hang PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 900
                      PROCESSORS 2 LABELS "validation;fuzz")
