@@ -82,23 +82,37 @@ for x, eta in ((x1, eta1), (x2, eta2)):
     run_case.check(abs(frac - crest_fraction_theory) < 0.1, "crest elevation / H at x = %.1f m: %.3f vs theory %.3f (within 0.1)"
                    % (x, frac, crest_fraction_theory), failures)
 
-# Phase speed: the lag that best aligns the far gauge with the near one over the far
-# gauge's window (cross-correlation, refined by a parabola through the peak).
-start2, n2 = window(x2)
-dt_probe = float(np.median(np.diff(t)))
-sel2 = (t >= start2) & (t < start2 + n2 * T)
-lags = np.arange(int(0.5 * (x2 - x1) / C / dt_probe), int(2.0 * (x2 - x1) / C / dt_probe))
-e1 = np.nan_to_num(eta1 - np.nanmean(eta1))
-e2 = np.nan_to_num(eta2 - np.nanmean(eta2))
-idx2 = np.nonzero(sel2)[0]
-corr = np.array([np.sum(e2[idx2] * e1[idx2 - k]) for k in lags])
-kbest = int(np.argmax(corr))
-shift = 0.0
-if 0 < kbest < len(corr) - 1:
-    a, b, c = corr[kbest - 1], corr[kbest], corr[kbest + 1]
-    shift = 0.5 * (a - c) / (a - 2 * b + c)
-lag = (lags[kbest] + shift) * dt_probe
-c_measured = (x2 - x1) / lag
+# Phase speed from the front faces: in each gauge's window, the time at which each wave's
+# front face passes mid-height (halfway between its trough before and its crest), by
+# linear interpolation; the wave at x2 is paired with the x1 wave whose crossing is within
+# half a period of x2's minus (x2 - x1) / C. The front face keeps its timing while the
+# wave damps (its crest and trough change, the face's middle hardly moves), which a
+# cross-correlation of the whole wave shape does not.
+def mid_crossings(eta, x):
+    start, n = window(x)
+    out = []
+    for k in range(n):
+        sel = (t >= start + k * T) & (t < start + (k + 1) * T)
+        ts, e = t[sel], eta[sel]
+        ic = int(np.nanargmax(e))
+        it = int(np.nanargmin(e[:ic])) if ic > 0 else None
+        if it is None:
+            continue
+        mid = 0.5 * (e[ic] + e[it])
+        for j in range(ic, it, -1):
+            if e[j - 1] < mid <= e[j]:
+                out.append(ts[j - 1] + (mid - e[j - 1]) / (e[j] - e[j - 1]) * (ts[j] - ts[j - 1]))
+                break
+    return out
+
+c1, c2 = mid_crossings(eta1, x1), mid_crossings(eta2, x2)
+lags = []
+for tb in c2:
+    near = [ta for ta in c1 if abs(tb - (x2 - x1) / C - ta) < 0.5 * T]
+    if near:
+        lags.append(tb - near[0])
+run_case.check(len(lags) >= 1, "front-face crossings paired between the gauges: %d" % len(lags), failures)
+c_measured = (x2 - x1) / float(np.mean(lags)) if lags else float("nan")
 run_case.check(abs(c_measured - C) / C < 0.05, "phase speed %.4f m/s vs theory C = %.4f m/s (%+.1f%%, within 5%%)"
                % (c_measured, C, 100 * (c_measured - C) / C), failures)
 
