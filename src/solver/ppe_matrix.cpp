@@ -45,9 +45,13 @@ PetscErrorCode assemble_ppe(MPI_Comm comm, const Particles &p, const NeighborLis
   buf.row_start[0] = 0;
 
   if (*b) {
+    // Creating a vector is collective: when any rank's row count changed, every rank
+    // makes a new one, or the ranks would wait in different collectives.
     PetscInt n_local = -1;
     PetscCall(VecGetLocalSize(*b, &n_local));
-    if (n_local != rows.n_rows) PetscCall(VecDestroy(b));
+    int changed = n_local != rows.n_rows ? 1 : 0, any = 0;
+    PetscCallMPI(MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, comm));
+    if (any) PetscCall(VecDestroy(b));
   }
   if (!*b) {
     PetscCall(VecCreate(comm, b));
