@@ -2,7 +2,7 @@
 
 Both cases (input/slope_impermeable.yaml and input/slope_permeable.yaml: the same cnoidal
 wave, H = 11.8 cm at the 0.20 m deep wavemaker, T = 1.5 s) run side by side, one rank each,
-at d0 = 1 cm (twice the paper's spacing, so that the pair fits in CI) to t = 4.5 s: the
+at d0 = 1 cm (twice the paper's spacing, so that the pair fits in CI) to t = 4.0 s: the
 first full wave reaches the slope's still-water shoreline at about 3.2 s and its runup
 peaks before 4 s (measured in the runs of docs/validation.md).
 
@@ -32,7 +32,7 @@ import sys
 import run_case
 
 args = run_case.parse_args(__doc__)
-d0, t_end = 0.01, 4.5
+d0, t_end = 0.01, 4.0
 cases = {"impermeable": "slope_impermeable.yaml", "permeable": "slope_permeable.yaml"}
 procs, outs = {}, {}
 for name, case in cases.items():
