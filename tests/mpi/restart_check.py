@@ -23,7 +23,8 @@ Modes (each a CTest of its own):
           runup, breaker detection, wall reflection), coarse: its probe series
           (gauges.csv, runup.csv, breaker.csv) and the breaker record and wall-reflection
           count in summary.json must also equal the uninterrupted run's.
-  sigterm SIGTERM straight to the ranks (as Slurm's srun does): mpirun exits 75. SIGTERM to
+  sigterm SIGTERM straight to the ranks (as Slurm's srun does): mpirun exits 75, and the
+          run restarted from its checkpoint equals the uninterrupted run bit for bit. SIGTERM to
           mpirun: Open MPI forwards it to the ranks but then kills them after
           odls_base_sigkill_timeout and exits 1 itself, so only the checkpoint and the
           status in summary.json are checked (README.md: job scripts signal mpirun with SIGUSR1).
@@ -270,6 +271,12 @@ else:
     check(rc == 75 and summary["status"] == "checkpointed_on_signal" and len(names) == 1 and
           valid_checkpoint(os.path.join(out, names[0])),
           "SIGTERM to the ranks: exit status %d (75), status %s, checkpoint %s" % (rc, summary["status"], names))
+    # The run continued from that checkpoint ends where an uninterrupted one does.
+    target = summary["steps"] + 30
+    run(args.np, out, ["-max_steps", target, "-restart", os.path.join(out, names[0])])
+    ref = fresh("sigterm_uninterrupted")
+    run(args.np, ref, ["-max_steps", target])
+    compare_exact(final(ref), final(out), "continued after SIGTERM at step %d" % summary["steps"])
     out = fresh("mpirun_signalled")
     rc, _ = run_until_signal(out, "term_mpirun", 100000)
     with open(os.path.join(out, "summary.json")) as f:
