@@ -23,11 +23,13 @@ import csv
 import json
 import math
 import os
-import re
 import shlex
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "scaling"))
+import scaling_common  # noqa: E402
 
 REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
@@ -124,23 +126,7 @@ def wait_for_executable(exe, timeout):
 
 def parse_log_view(path):
     """Event name -> max-over-ranks seconds summed over all stages, from a -log_view file."""
-    times = {}
-    in_events = False
-    line_re = re.compile(r"^(\S+)\s+(\d+)\s+([0-9.]+)\s+([0-9.eE+-]+)\s+([0-9.]+)\s")
-    with open(path, errors="replace") as f:
-        for line in f:
-            if line.startswith("Event ") and "Count" in line:
-                in_events = True
-                continue
-            if line.startswith("Object Type") or line.startswith("====="):
-                in_events = False
-                continue
-            if not in_events:
-                continue
-            m = line_re.match(line)
-            if m:
-                times[m.group(1)] = times.get(m.group(1), 0.0) + float(m.group(4))
-    return times
+    return {name: seconds for name, (seconds, _count) in scaling_common.parse_log_view(path).items()}
 
 
 def run_case(args, name, case_args):
