@@ -36,6 +36,8 @@ def add_common_args(ap):
                     help="measure the STREAM-triad ceiling at each rank count (default: auto)")
     ap.add_argument("--stream-n", type=int, default=1 << 24, help="STREAM array length (default 2^24)")
     ap.add_argument("--stream-seconds", type=float, default=2.0)
+    ap.add_argument("--stream-samples", type=int, default=3,
+                    help="STREAM measurements per process count, interleaved; the best is kept (default 3)")
     ap.add_argument("--timeout", type=float, default=1800)
 
 
@@ -160,15 +162,25 @@ def stream_bandwidth(exe, nproc, n, seconds):
 
 
 def stream_ceiling(args, ranks):
-    """{nproc: (aggregate GB/s, ratio to 1 process)} for every rank count (and 1)."""
+    """{nproc: (aggregate GB/s, ratio to 1 process)} for every rank count (and 1).
+
+    Each count is measured --stream-samples times, the counts interleaved, and the best
+    sample kept: on a virtual machine a copy is at times slowed to half its speed for
+    seconds (seen on the 2-core VM: one copy alone at 6.6 GB/s, then 12.3 GB/s beside a
+    second copy), and interference only ever lowers a bandwidth, so the best sample is the
+    hardware's, and one slow sample of the single copy no longer inflates the ratio."""
     exe = build_stream(args.workdir)
-    out = {}
-    for n in sorted(set([1] + ranks)):
-        total, each = stream_bandwidth(exe, n, args.stream_n, args.stream_seconds)
-        out[n] = total
-        print("  STREAM triad, %2d concurrent process(es): %.2f GB/s in all (%s)" % (
-            n, total, ", ".join("%.2f" % e for e in each)), flush=True)
-    return {n: (bw, bw / out[1]) for n, bw in out.items()}
+    counts = sorted(set([1] + ranks))
+    best = {n: 0.0 for n in counts}
+    for k in range(max(1, args.stream_samples)):
+        for n in counts:
+            total, each = stream_bandwidth(exe, n, args.stream_n, args.stream_seconds)
+            best[n] = max(best[n], total)
+            print("  STREAM triad, %2d concurrent process(es), sample %d: %.2f GB/s in all (%s)" % (
+                n, k + 1, total, ", ".join("%.2f" % e for e in each)), flush=True)
+    for n in counts:
+        print("  STREAM triad, %2d concurrent process(es): best %.2f GB/s" % (n, best[n]), flush=True)
+    return {n: (bw, bw / best[1]) for n, bw in best.items()}
 
 
 def write_table(rows, columns, path):
