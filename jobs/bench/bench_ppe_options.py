@@ -39,15 +39,15 @@ import scaling_common as sc  # noqa: E402
 FAST = ("-pc_hypre_boomeramg_coarsen_type HMIS -pc_hypre_boomeramg_interp_type ext+i -pc_hypre_boomeramg_P_max 4 "
         "-pc_hypre_boomeramg_agg_nl 1 -pc_hypre_boomeramg_strong_threshold 0.5 -ksp_norm_type unpreconditioned")
 FWD_BWD = "-pc_hypre_boomeramg_relax_type_down SOR/Jacobi -pc_hypre_boomeramg_relax_type_up backward-SOR/Jacobi"
+FB_L1 = "-pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel -pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel"
 SETS = {
     "petsc": "-pc_hypre_boomeramg_relax_type_all symmetric-SOR/Jacobi",
     "fwd_bwd": FWD_BWD,
     "fast": FAST,
     "fast_fb": FAST + " " + FWD_BWD,
-    "fb_l1": "-pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel -pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel",
+    "fb_l1": FB_L1,
     "fb_thr05": FWD_BWD + " -pc_hypre_boomeramg_strong_threshold 0.5",
-    "fb_l1_true": "-pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel "
-                  "-pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel -ksp_norm_type unpreconditioned",
+    "fb_l1_true": FB_L1 + " -ksp_norm_type unpreconditioned",
 }
 COLUMNS = ["set", "particles", "ms_per_step", "us_per_particle_step", "its", "setup_ms", "solve_ms",
            "solve_us_per_particle_it", "assemble_ms", "rel_to_first"]
