@@ -4,3 +4,8 @@ add_test(NAME job_scripts_chain_restart_and_signals
                  --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(job_scripts_chain_restart_and_signals PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}"
                      TIMEOUT 300 PROCESSORS 2 LABELS jobs)
+
+# The vorticity post-processing against fields with known vorticity (no solver run).
+add_test(NAME vorticity_matches_linear_and_lamb_oseen_fields
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vorticity_check.py)
+set_tests_properties(vorticity_matches_linear_and_lamb_oseen_fields PROPERTIES TIMEOUT 120 LABELS jobs)
