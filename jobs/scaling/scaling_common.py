@@ -136,6 +136,16 @@ def measure(args, np_, case_args, tag):
     return med
 
 
+def timing_row(m, ranks):
+    """A table row of one rank count from measure()'s result: sizes, ms per step and per phase."""
+    row = {"ranks": ranks, "particles": m["particles"], "particles_per_rank": m["particles"] // ranks,
+           "fluid_per_rank": m["fluid"] // ranks, "step_ms": 1e3 * m["per_step"],
+           "step_min_ms": 1e3 * m["per_step_min"], "step_max_ms": 1e3 * m["per_step_max"], "ppe_its": m["its"]}
+    for ev in EVENTS:
+        row[ev + "_ms"] = 1e3 * m["phases"][ev]
+    return row
+
+
 def build_stream(workdir):
     exe = os.path.join(workdir, "stream_triad")
     src = os.path.join(HERE, "stream_triad.c")

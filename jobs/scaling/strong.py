@@ -39,13 +39,7 @@ def main(argv=None):
     ceiling = sc.stream_ceiling(args, ranks) if args.stream != "off" else {}
     rows = []
     for n in ranks:
-        m = sc.measure(args, n, ["-d0", repr(args.d0)], "strong")
-        row = {"ranks": n, "particles": m["particles"], "particles_per_rank": m["particles"] // n,
-               "step_ms": 1e3 * m["per_step"], "step_min_ms": 1e3 * m["per_step_min"],
-               "step_max_ms": 1e3 * m["per_step_max"], "ppe_its": m["its"]}
-        for ev in sc.EVENTS:
-            row[ev + "_ms"] = 1e3 * m["phases"][ev]
-        rows.append(row)
+        rows.append(sc.timing_row(sc.measure(args, n, ["-d0", repr(args.d0)], "strong"), n))
     t1 = next((r["step_ms"] for r in rows if r["ranks"] == 1), None)
     base_n = rows[0]["ranks"]
     for r in rows:

@@ -38,12 +38,8 @@ def main(argv=None):
     rows = []
     for n in ranks:
         d0 = args.d0 / math.sqrt(n)
-        m = sc.measure(args, n, ["-d0", "%.6g" % d0], "weak")
-        row = {"ranks": n, "d0": d0, "particles": m["particles"], "particles_per_rank": m["particles"] // n,
-               "fluid_per_rank": m["fluid"] // n, "step_ms": 1e3 * m["per_step"],
-               "step_min_ms": 1e3 * m["per_step_min"], "step_max_ms": 1e3 * m["per_step_max"], "ppe_its": m["its"]}
-        for ev in sc.EVENTS:
-            row[ev + "_ms"] = 1e3 * m["phases"][ev]
+        row = sc.timing_row(sc.measure(args, n, ["-d0", "%.6g" % d0], "weak"), n)
+        row["d0"] = d0
         rows.append(row)
     t1 = rows[0]["step_ms"]
     for r in rows:
