@@ -7,7 +7,11 @@
   fig5_cnoidal.png      uniform-depth cnoidal wave: gauges against first-order theory (Fig. 5)
   runup.png             shoreline elevation of both slopes on one plot
   splash.png            splash particles (outside the water body) after the jet
-  numbers.json          the measured quantities quoted in docs/validation.md
+  fig_vorticity.png     vorticity of both slopes at the times of Fig. 2 (jobs/post/vorticity.py),
+                        with the near-bed circulation under the bore in numbers.json
+  numbers.json          the measured quantities quoted in docs/validation.md, with the
+                        water under and ahead of the jet 0.15 s after it (crest_front) and
+                        the exchange of water with the permeable layer (layer_exchange)
 
 Usage: figures.py RUNS_DIR OUT_DIR  (RUNS_DIR holds slope_impermeable/, slope_permeable/
 and cnoidal_uniform/ as written by run_cases.sh; a missing one is skipped).
@@ -26,6 +30,7 @@ from scipy.special import ellipj, ellipk  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "post"))
 from mpsflume_read import read_csv, read_snapshot, read_summary, snapshot_times  # noqa: E402
+import vorticity as vt  # noqa: E402
 
 TIMES = [0.15, 0.25, 0.35, 0.55, 0.7, 1.1, 1.3, 1.5]  # after jet emission, as in the paper
 
@@ -209,6 +214,141 @@ def observations(runs, out, numbers):
     plt.close(fig)
 
 
+# Vorticity from the velocity gradient over 4.1 d0 (the Laplacian's radius): over the
+# gradient's 2.1 d0 the particles' jitter alone gives an RMS vorticity of 11.5 1/s (1 % of
+# the particles above 33 1/s) in the nearly calm water of t = 0.8 s on the impermeable
+# slope; over 4.1 d0 it is 6.7 1/s (20 1/s), and 2 cm still resolves a vortex in the
+# 3-5 cm deep water under the bore.
+VORTICITY_RE = 4.1
+NEAR_BED = 0.02  # m: the lower part of the 3-5 cm deep water where the jet touches down
+
+
+def vorticity(runs, out, numbers):
+    """The paper's "large horizontal vortex near the bottom under the bore front" (0.35 and
+    0.55 s after the jet on the impermeable slope; unclear on the permeable one): maps of
+    the vorticity, and the circulation of each sign within NEAR_BED of the bed (above the
+    layer's surface on the permeable slope) from the jet's touchdown point shoreward."""
+    fig, axes = plt.subplots(len(TIMES), 2, figsize=(12, 1.05 * len(TIMES)), sharex="col", sharey=True)
+    for col, name in enumerate(["impermeable", "permeable"]):
+        d = os.path.join(runs, "slope_" + name)
+        t0 = numbers[name].get("time_origin", {}).get("time")
+        if not os.path.isdir(d) or t0 is None:
+            continue
+        s = read_summary(d)
+        x0, x1, f = window(s, t0)
+        br = s["breaker"]
+        x_from = br["jet_touchdown"]["x"] if br.get("touchdown") else (br.get("jet_emission") or {}).get("x", x0)
+        layer = f.get("permeable_thickness", 0.0)
+        times = snapshot_times(d)
+        series = []
+        for row, tau in enumerate(TIMES):
+            ax = axes[row, col]
+            t, path = nearest(times, t0 + tau)
+            data = read_snapshot(path)
+            om = vt.fluid_vorticity(data, s["d0"], VORTICITY_RE)
+            pos = data["position"]
+            m = np.isfinite(om) & (pos[:, 0] > x0) & (pos[:, 0] < x1)
+            draw_bed(ax, f, x0, x1, layer)
+            ax.scatter(pos[m, 0], pos[m, 1], s=0.8, c=om[m], cmap="RdBu_r", vmin=-30, vmax=30, lw=0)
+            c = vt.near_bed_circulation(data, om, s["d0"], f, (x_from, x1), NEAR_BED)
+            # Per particle too: the band holds much less water on the permeable slope.
+            mean_cw = c["clockwise"] / (c["particles"] * s["d0"] ** 2) if c["particles"] else None
+            series.append({"after_jet_s": round(t - t0, 3), "clockwise_m2_s": c["clockwise"],
+                           "anticlockwise_m2_s": c["anticlockwise"], "particles": c["particles"],
+                           "clockwise_per_area_1_s": mean_cw})
+            ax.set_xlim(x0, x1)
+            ax.set_ylim(0.10, 0.32)
+            ax.set_aspect("equal")
+            ax.text(0.01, 0.85, "%.2f s after the jet; near-bed circulation %.4f / +%.4f m^2/s"
+                    % (t - t0, c["clockwise"], c["anticlockwise"]), transform=ax.transAxes, fontsize=6)
+        axes[0, col].set_title("vorticity (1/s, red anticlockwise, -30 to 30), %s slope" % name, fontsize=8)
+        numbers[name]["near_bed_circulation"] = {"x_from": x_from, "x_to": x1, "height": NEAR_BED,
+                                                 "re_over_d0": VORTICITY_RE, "series": series}
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig_vorticity.png"), dpi=80)
+    plt.close(fig)
+
+
+def column_depth(data, f, x_lo, x_hi, d0):
+    """Mean depth of the water that is contiguous with the bed (the layer's surface on the
+    permeable slope) in 1 cm columns of [x_lo, x_hi]: a column's water ends at the first
+    vertical gap of more than 2 d0, so an overhanging jet above air does not count."""
+    pos = data["position"]
+    fluid = data["kind"] == 0
+    depths = []
+    for xa in np.arange(x_lo, x_hi, 0.01):
+        m = fluid & (pos[:, 0] >= xa) & (pos[:, 0] < xa + 0.01)
+        bed = float(vt.bed_height(f, np.array([xa + 0.005]))[0])
+        y = np.sort(pos[m, 1][pos[m, 1] > bed - d0])
+        if len(y) == 0 or y[0] > bed + 2 * d0:
+            depths.append(0.0)
+            continue
+        gaps = np.nonzero(np.diff(y) > 2 * d0)[0]
+        top = y[gaps[0]] if len(gaps) else y[-1]
+        depths.append(top - bed)
+    return float(np.mean(depths)) if depths else float("nan")
+
+
+def crest_front(runs, numbers, tau=0.15, reach=0.10):
+    """The paper's permeable-slope observation at 0.15 s after the jet: upwelling under
+    the front of the crest and a deeper water column in front of it. Measured at tau after
+    the jet on both slopes, about the jet tip of breaker.csv: the mean vertical velocity of
+    the fluid below the jet within `reach` behind the tip, and the depth of the water
+    contiguous with the bed within `reach` ahead of it (with the still-water depth there)."""
+    for name in ("impermeable", "permeable"):
+        d = os.path.join(runs, "slope_" + name)
+        t0 = numbers[name].get("time_origin", {}).get("time")
+        if not os.path.isdir(d) or t0 is None:
+            continue
+        s = read_summary(d)
+        f, d0 = s["flume"], s["d0"]
+        b = read_csv(os.path.join(d, "breaker.csv"))
+        # The tip at tau, or the last one seen in the 0.1 s before it: once the jet has
+        # touched down it covers no air, and breaker.csv has no tip.
+        seen = np.nonzero(np.isfinite(b["jet_tip_x"]) & (b["time"] <= t0 + tau + 1e-9) &
+                          (b["time"] >= t0 + tau - 0.1))[0]
+        if len(seen) == 0:
+            numbers[name]["crest_front"] = {"after_jet_s": tau, "jet_tip": None}
+            continue
+        k = int(seen[-1])
+        tip_x, tip_y = float(b["jet_tip_x"][k]), float(b["jet_tip_y"][k])
+        t, path = nearest(snapshot_times(d), t0 + tau)
+        data = read_snapshot(path)
+        pos, vel = data["position"], data["velocity"]
+        below = ((data["kind"] == 0) & (pos[:, 0] > tip_x - reach) & (pos[:, 0] < tip_x) &
+                 (pos[:, 1] < tip_y - 2 * d0) & (pos[:, 1] > vt.bed_height(f, pos[:, 0])))
+        still = f["still_water_depth"] - f["slope"] * (tip_x + 0.5 * reach - f["x_toe"])
+        numbers[name]["crest_front"] = {
+            "after_jet_s": round(t - t0, 3), "jet_tip": [tip_x, tip_y], "jet_tip_after_jet_s": round(b["time"][k] - t0, 3),
+            "reach_m": reach,
+            "mean_v_under_crest_front_m_s": float(vel[below, 1].mean()) if below.any() else None,
+            "particles_under_crest_front": int(below.sum()),
+            "water_depth_ahead_m": column_depth(data, f, tip_x, tip_x + reach, d0),
+            "still_water_depth_ahead_m": max(0.0, still)}
+
+
+def layer_exchange(runs, numbers):
+    """Water in the permeable layer: the fluid particles flagged `permeable`, times d0^2
+    (each particle's share of the area: m^2 per metre of flume width), every 0.1 s from
+    0.3 s before the jet, and the net inflow rate over each 0.1 s. Only the net is
+    meaningful: particles at the layer's surface cross it back and forth between
+    snapshots, and counting those crossings gives gross flows 100 times the net."""
+    d = os.path.join(runs, "slope_permeable")
+    t0 = numbers["permeable"].get("time_origin", {}).get("time")
+    if not os.path.isdir(d) or t0 is None:
+        return
+    d0 = read_summary(d)["d0"]
+    samples = []
+    for t, path in snapshot_times(d):
+        if t0 - 0.3 - 1e-6 <= t <= t0 + 1.6 and (not samples or t - samples[-1][0] >= 0.1 - 1e-6):
+            data = read_snapshot(path)
+            samples.append((t, float(((data["permeable"] != 0) & (data["kind"] == 0)).sum() * d0 * d0)))
+    series = [{"after_jet_s": round(t - t0, 3), "in_layer_m2": a,
+               "net_inflow_m2_s": (a - samples[k - 1][1]) / (t - samples[k - 1][0]) if k else None}
+              for k, (t, a) in enumerate(samples)]
+    numbers["permeable"]["layer_exchange"] = series
+
+
 def cnoidal_eta(th, H, T, x, t):
     """First-order cnoidal elevation (GUIDE section 7) from the summary's theory numbers."""
     m = th["m"]
@@ -220,7 +360,8 @@ def cnoidal_eta(th, H, T, x, t):
 
 def cnoidal(runs, out, numbers):
     d = os.path.join(runs, "cnoidal_uniform")
-    if not os.path.isdir(d):
+    if not os.path.isfile(os.path.join(d, "summary.json")):
+        print("figures.py: no finished run in %s; the cnoidal figure is skipped" % d)
         return
     s = read_summary(d)
     th, H, T = s["wave"]["theory"], s["wave"]["height_local"], s["wave"]["period"]
@@ -261,6 +402,9 @@ def main():
     vectors(runs, out, numbers)
     runup(runs, out, numbers)
     observations(runs, out, numbers)
+    vorticity(runs, out, numbers)
+    crest_front(runs, numbers)
+    layer_exchange(runs, numbers)
     cnoidal(runs, out, numbers)
     with open(os.path.join(out, "numbers.json"), "w") as f:
         json.dump(numbers, f, indent=2)
