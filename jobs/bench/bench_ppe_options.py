@@ -16,9 +16,10 @@ The built-in sets (--sets picks some, by name; --set NAME='options' adds one):
              the V-cycle stays symmetric), instead of a symmetric sweep each way
   fast       HMIS coarsening, ext+i interpolation, P_max 4, one level of aggressive
              coarsening, strong threshold 0.5; CG stopping on the true residual
-  fast_fb    fast with fwd_bwd's smoother
+  fast_fb    fast with fwd_bwd's smoother (the preset input/solver/fast.yaml)
   fb_l1      as fwd_bwd with hypre's l1 Gauss-Seidel (the l1 row norm of the couplings to
-             other ranks added to the diagonal: convergent on any number of ranks)
+             other ranks added to the diagonal: convergent on any number of ranks; the
+             preset input/solver/l1_smoother.yaml)
   fb_thr05   fwd_bwd with strong threshold 0.5
   fb_l1_true fb_l1 with CG stopping on the true residual
 
@@ -39,12 +40,26 @@ import scaling_common as sc  # noqa: E402
 FAST = ("-pc_hypre_boomeramg_coarsen_type HMIS -pc_hypre_boomeramg_interp_type ext+i -pc_hypre_boomeramg_P_max 4 "
         "-pc_hypre_boomeramg_agg_nl 1 -pc_hypre_boomeramg_strong_threshold 0.5 -ksp_norm_type unpreconditioned")
 FWD_BWD = "-pc_hypre_boomeramg_relax_type_down SOR/Jacobi -pc_hypre_boomeramg_relax_type_up backward-SOR/Jacobi"
-FB_L1 = "-pc_hypre_boomeramg_relax_type_down l1-Gauss-Seidel -pc_hypre_boomeramg_relax_type_up backward-l1-Gauss-Seidel"
+
+
+def preset(name):
+    """The options of a solver preset, input/solver/NAME.yaml (flat `key: value` lines), as a command line."""
+    opts = []
+    with open(os.path.join(REPO, "input", "solver", name + ".yaml")) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if line:
+                key, value = (part.strip() for part in line.split(":", 1))
+                opts += ["-" + key, value]
+    return " ".join(opts)
+
+
+FB_L1 = preset("l1_smoother")
 SETS = {
     "petsc": "-pc_hypre_boomeramg_relax_type_all symmetric-SOR/Jacobi",
     "fwd_bwd": FWD_BWD,
     "fast": FAST,
-    "fast_fb": FAST + " " + FWD_BWD,
+    "fast_fb": preset("fast"),
     "fb_l1": FB_L1,
     "fb_thr05": FWD_BWD + " -pc_hypre_boomeramg_strong_threshold 0.5",
     "fb_l1_true": FB_L1 + " -ksp_norm_type unpreconditioned",

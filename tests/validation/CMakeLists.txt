@@ -22,3 +22,19 @@ add_test(NAME mutated_case_files_never_crash_or_hang
                  --np 4 --count ${MPSFLUME_FUZZ_COUNT} --seed ${MPSFLUME_FUZZ_SEED} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
 set_tests_properties(mutated_case_files_never_crash_or_hang PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 900
                      PROCESSORS 2 LABELS "validation;fuzz")
+
+# The solver presets of input/solver/ are accepted as they stand (a misspelled key or value
+# stops a run) and take effect: hypre's statistics name the smoother each one sets
+# (relax types 13/14 are l1 forward/backward Gauss-Seidel, 3/4 hybrid forward/backward).
+function(mpsflume_solver_preset preset down up)
+  set(name solver_preset_${preset}_is_accepted_and_sets_its_smoother)
+  add_test(NAME ${name}
+           COMMAND ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/dam_break.yaml
+                   -options_file_yaml ${PROJECT_SOURCE_DIR}/input/solver/${preset}.yaml -d0 0.005 -max_steps 2
+                   -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/work/preset_${preset} -output_overwrite
+                   -pc_hypre_boomeramg_print_statistics 1)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation
+                       PASS_REGULAR_EXPRESSION "Type 0=Jac, 3=hGS, 6=hSGS, 9=GE: +${down} +${up} +9")
+endfunction()
+mpsflume_solver_preset(l1_smoother 13 14)
+mpsflume_solver_preset(fast 3 4)

@@ -1,0 +1,18 @@
+# Poisson-solver preset, layered on a case file:
+#   mpirun -n 2 build/mpsflume -options_file_yaml input/slope_permeable.yaml -options_file_yaml input/solver/fast.yaml
+# A cheaper AMG hierarchy (HMIS coarsening, ext+i interpolation with at most 4 entries a
+# row, one level of aggressive coarsening, strong threshold 0.5) with hypre's forward /
+# backward hybrid Gauss-Seidel smoother, and CG stopping on the true residual so that
+# -ksp_rtol means the same as with the default preconditioner.
+# Measured (docs/performance.md section 2): 26-37 % less time a step at 10^5 particles
+# and 34 % less at 10^6 on one core, at 10-10.5 CG iterations a step instead of 6-7.
+# Not the default, for the reason given in l1_smoother.yaml; check the quantities your
+# study rests on against a run with the defaults.
+pc_hypre_boomeramg_coarsen_type: HMIS
+pc_hypre_boomeramg_interp_type: ext+i
+pc_hypre_boomeramg_P_max: 4
+pc_hypre_boomeramg_agg_nl: 1
+pc_hypre_boomeramg_strong_threshold: 0.5
+pc_hypre_boomeramg_relax_type_down: SOR/Jacobi
+pc_hypre_boomeramg_relax_type_up: backward-SOR/Jacobi
+ksp_norm_type: unpreconditioned
