@@ -3,6 +3,7 @@
 Rows of a snapshot come in rank order; `read_snapshot(..., sort_by_id=True)` sorts them
 by the stable particle id so snapshots of different runs can be compared row by row.
 """
+import argparse
 import glob
 import json
 import os
@@ -82,3 +83,17 @@ def read_csv(path):
 def read_step_log(output_dir):
     """step_log.csv: step, time, dt, ppe_iterations, max_velocity, particles, wall_time."""
     return read_csv(os.path.join(output_dir, "step_log.csv"))
+
+
+def script_parser(doc):
+    """The argument parser of a jobs/ script: its docstring's first paragraph as the
+    description, the rest (usage examples, definitions) after the options."""
+    return argparse.ArgumentParser(description=doc.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
+                                   epilog=doc.split("\n\n", 1)[1])
+
+
+def add_snapshot_args(ap):
+    """SNAPSHOT (a file or an output folder) and --time / --step, as pick_snapshot takes them."""
+    ap.add_argument("snapshot", help="step_NNNNNN.h5 or an output folder")
+    ap.add_argument("--time", type=float, default=None, help="simulated time [s] (output folder only)")
+    ap.add_argument("--step", type=int, default=None, help="step number (output folder only)")

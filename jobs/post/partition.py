@@ -11,7 +11,6 @@ drawn). Fluid is drawn in the rank's colour, walls and dummies in a lighter shad
 The legend gives each rank's particle count; where the run's summary.json lies beside the file, the title notes how
 many repartitions (summary.json beside the file) happened up to the snapshot's step.
 """
-import argparse
 import json
 import os
 import sys
@@ -77,8 +76,7 @@ def draw(fig, ax, data, folder, xlim, ylim, d0):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
+    ap = mr.script_parser(__doc__)
     ap.add_argument("snapshot", nargs="+", help="step_NNNNNN.h5, checkpoint_NNNNNN.h5 or an output folder")
     ap.add_argument("--time", type=float, nargs="+", default=[None], help="simulated time(s) [s] (output folder only)")
     ap.add_argument("--xlim", type=float, nargs=2, default=None, metavar=("X0", "X1"))

@@ -11,7 +11,6 @@ dummy, wavemaker; permeable-layer fluid in its own colour), speed (|u|, m/s), pr
 number_density, free_surface, or ux / uy. By default wall and dummy particles are drawn in grey
 under a field colouring; --fluid-only leaves them out.
 """
-import argparse
 import os
 import sys
 
@@ -62,11 +61,8 @@ def spacing(data):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("snapshot", help="step_NNNNNN.h5 or an output folder")
-    ap.add_argument("--time", type=float, default=None, help="simulated time [s] (output folder only)")
-    ap.add_argument("--step", type=int, default=None, help="step number (output folder only)")
+    ap = mr.script_parser(__doc__)
+    mr.add_snapshot_args(ap)
     ap.add_argument("--color", default="kind", help="kind, speed, pressure, ux, uy, number_density, free_surface")
     ap.add_argument("--fluid-only", action="store_true", help="draw fluid particles only")
     ap.add_argument("--vmin", type=float, default=None)

@@ -10,7 +10,6 @@ still water at each -gauge_x), runup (runup.csv: runup above still water and the
 steps (step_log.csv: dt, Poisson iterations, maximum speed). The default is every panel whose
 file exists. Several output folders can be given to compare runs (one line style per run).
 """
-import argparse
 import os
 import sys
 
@@ -27,8 +26,7 @@ STYLES = ["-", "--", ":", "-."]
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
+    ap = mr.script_parser(__doc__)
     ap.add_argument("output_dir", nargs="+", help="output folder(s) of runs")
     ap.add_argument("--what", default=None, help="panels: gauges,runup,steps (default: what exists)")
     ap.add_argument("--gauges", default=None, help="comma-separated gauge x positions to show (default: all)")

@@ -9,7 +9,6 @@ default the last). --every N draws every N-th fluid particle (in id order, so th
 in every frame); --grid H averages the velocity on square cells H metres wide instead. Wall
 and dummy particles are drawn in grey.
 """
-import argparse
 import os
 import sys
 
@@ -24,11 +23,8 @@ import mpsflume_read as mr  # noqa: E402
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("snapshot", help="step_NNNNNN.h5 or an output folder")
-    ap.add_argument("--time", type=float, default=None)
-    ap.add_argument("--step", type=int, default=None)
+    ap = mr.script_parser(__doc__)
+    mr.add_snapshot_args(ap)
     ap.add_argument("--every", type=int, default=1, help="draw every N-th fluid particle")
     ap.add_argument("--grid", type=float, default=None, help="average on cells this wide [m] instead")
     ap.add_argument("--scale", type=float, default=None, help="quiver scale (m/s per axis width; default: auto)")

@@ -32,7 +32,6 @@ layer's surface) by less than H metres, separately for each sign, within --xlim:
 circulation of the near-bed flow, the measured form of the paper's "large horizontal
 vortex near the bottom under the bore front".
 """
-import argparse
 import json
 import os
 import sys
@@ -119,11 +118,8 @@ def d0_from_options(path):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], formatter_class=argparse.RawDescriptionHelpFormatter,
-                                 epilog=__doc__.split("\n\n", 1)[1])
-    ap.add_argument("snapshot", help="step_NNNNNN.h5 or an output folder")
-    ap.add_argument("--time", type=float, default=None)
-    ap.add_argument("--step", type=int, default=None)
+    ap = mr.script_parser(__doc__)
+    mr.add_snapshot_args(ap)
     ap.add_argument("--d0", type=float, default=None, help="particle spacing, m (default: the run's summary.json)")
     ap.add_argument("--re", type=float, default=2.1, help="neighbour radius in d0 (default: %(default)s)")
     ap.add_argument("--xlim", type=float, nargs=2, default=None)
