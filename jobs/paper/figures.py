@@ -214,12 +214,9 @@ def observations(runs, out, numbers):
     plt.close(fig)
 
 
-# Vorticity from the velocity gradient over 4.1 d0 (the Laplacian's radius): over the
-# gradient's 2.1 d0 the particles' jitter alone gives an RMS vorticity of 11.5 1/s (1 % of
-# the particles above 33 1/s) in the nearly calm water of t = 0.8 s on the impermeable
-# slope; over 4.1 d0 it is 6.7 1/s (20 1/s), and 2 cm still resolves a vortex in the
-# 3-5 cm deep water under the bore.
-VORTICITY_RE = 4.1
+# vorticity.py's radius, 4.1 d0 (2 cm at the paper's spacing), still resolves a vortex in
+# the 3-5 cm deep water under the bore.
+VORTICITY_RE = vt.DEFAULT_RE
 NEAR_BED = 0.02  # m: the lower part of the 3-5 cm deep water where the jet touches down
 
 

@@ -8,8 +8,8 @@ SNAPSHOT is a step_NNNNNN.h5 file or an output folder (--time / --step pick the 
 default the last).
 
 The velocity gradient of particle i is taken from its fluid neighbours j within
---re (in d0, default 2.1, the radius of the solver's gradient) with the MPS weight
-w = re/r - 1, corrected by the inverse of the neighbourhood's moment matrix
+--re (in d0, default 4.1) with the MPS weight w = re/r - 1, corrected by the inverse of
+the neighbourhood's moment matrix
 M_i = sum_j w r_ij r_ij^T / |r_ij|^2:
 
     grad u_i = M_i^-1 sum_j w (u_j - u_i) r_ij / |r_ij|^2,   omega_i = dv/dx - du/dy.
@@ -22,6 +22,11 @@ directions (tests/jobs/vorticity_check.py). Walls and dummies are left out of th
 the wall particles are at rest, and using them would add the bed's shear layer, which
 the solver does not resolve as a boundary layer, to every near-bed circulation. A
 particle whose neighbours lie on a line (a splash droplet, a jet tip) gets NaN.
+
+Why 4.1 d0 (the Laplacian's radius) and not the gradient's 2.1 d0: the particles' jitter
+alone gives an RMS vorticity of 11.5 1/s over 2.1 d0 (1 % of the particles above 33 1/s)
+in the nearly calm water of the paper's impermeable slope at t = 0.8 s (d0 = 5 mm), and
+6.7 1/s (20 1/s) over 4.1 d0, against the 30-50 1/s of the water under a breaking bore.
 
 omega > 0 is anticlockwise (x to the right, y up): the roller of a wave that breaks
 towards +x turns clockwise, omega < 0.
@@ -41,6 +46,9 @@ from scipy.spatial import cKDTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpsflume_read as mr  # noqa: E402
+
+
+DEFAULT_RE = 4.1  # neighbour radius in d0; see the module's text
 
 
 def particle_vorticity(pos, vel, re):
@@ -80,7 +88,7 @@ def particle_vorticity(pos, vel, re):
     return omega
 
 
-def fluid_vorticity(data, d0, re_over_d0=2.1):
+def fluid_vorticity(data, d0, re_over_d0=DEFAULT_RE):
     """omega of every particle of a snapshot (NaN for non-fluid and undetermined ones)."""
     fluid = data["kind"] == 0
     omega = np.full(len(fluid), np.nan)
@@ -121,7 +129,7 @@ def main(argv=None):
     ap = mr.script_parser(__doc__)
     mr.add_snapshot_args(ap)
     ap.add_argument("--d0", type=float, default=None, help="particle spacing, m (default: the run's summary.json)")
-    ap.add_argument("--re", type=float, default=2.1, help="neighbour radius in d0 (default: %(default)s)")
+    ap.add_argument("--re", type=float, default=DEFAULT_RE, help="neighbour radius in d0 (default: %(default)s)")
     ap.add_argument("--xlim", type=float, nargs=2, default=None)
     ap.add_argument("--ylim", type=float, nargs=2, default=None)
     ap.add_argument("--vmax", type=float, default=40.0, help="colour scale limit, 1/s (default: %(default)s)")
