@@ -9,6 +9,7 @@
   splash.png            splash particles (outside the water body) after the jet
   fig_vorticity.png     vorticity of both slopes at the times of Fig. 2 (jobs/post/vorticity.py),
                         with the near-bed circulation under the bore in numbers.json
+  circulation.png       that circulation in every snapshot from the jet to 1.6 s after it
   numbers.json          the measured quantities quoted in docs/validation.md, with the
                         water under and ahead of the jet 0.15 s after it (crest_front) and
                         the exchange of water with the permeable layer (layer_exchange)
@@ -226,6 +227,7 @@ def vorticity(runs, out, numbers):
     the vorticity, and the circulation of each sign within NEAR_BED of the bed (above the
     layer's surface on the permeable slope) from the jet's touchdown point shoreward."""
     fig, axes = plt.subplots(len(TIMES), 2, figsize=(12, 1.05 * len(TIMES)), sharex="col", sharey=True)
+    circ_fig, circ_ax = plt.subplots(figsize=(8, 3.2))
     for col, name in enumerate(["impermeable", "permeable"]):
         d = os.path.join(runs, "slope_" + name)
         t0 = numbers[name].get("time_origin", {}).get("time")
@@ -261,9 +263,30 @@ def vorticity(runs, out, numbers):
         axes[0, col].set_title("vorticity (1/s, red anticlockwise, -30 to 30), %s slope" % name, fontsize=8)
         numbers[name]["near_bed_circulation"] = {"x_from": x_from, "x_to": x1, "height": NEAR_BED,
                                                  "re_over_d0": VORTICITY_RE, "series": series}
+        # The same band in every snapshot from just before the jet to 1.6 s after it.
+        full = []
+        for t, path in times:
+            if t0 - 0.1 <= t <= t0 + 1.6:
+                data = read_snapshot(path)
+                c = vt.near_bed_circulation(data, vt.fluid_vorticity(data, s["d0"], VORTICITY_RE), s["d0"], f,
+                                            (x_from, x1), NEAR_BED)
+                full.append((t - t0, c["clockwise"], c["anticlockwise"]))
+        if full:
+            tau_s, cw, acw = (np.array(v) for v in zip(*full))
+            circ_ax.plot(tau_s, cw, color="C%d" % col, label="%s, clockwise" % name)
+            circ_ax.plot(tau_s, acw, color="C%d" % col, ls="--", label="%s, anticlockwise" % name)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig_vorticity.png"), dpi=80)
     plt.close(fig)
+    circ_ax.axhline(0.0, color="k", lw=0.5)
+    circ_ax.set_xlabel("time after jet emission (s)")
+    circ_ax.set_ylabel("near-bed circulation (m^2/s)")
+    circ_ax.set_title("fluid within %.0f cm of the bed, from the touchdown point shoreward" % (100 * NEAR_BED), fontsize=9)
+    circ_ax.legend(fontsize=7)
+    circ_ax.grid(alpha=0.3)
+    circ_fig.tight_layout()
+    circ_fig.savefig(os.path.join(out, "circulation.png"), dpi=110)
+    plt.close(circ_fig)
 
 
 def column_depth(data, f, x_lo, x_hi, d0):

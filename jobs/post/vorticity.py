@@ -3,6 +3,7 @@
 
   .venv/bin/python jobs/post/vorticity.py output/slope_impermeable --time 3.2 --xlim 1.8 3.0 --out vort.png
   .venv/bin/python jobs/post/vorticity.py output/dam_break --time 0.3 --json vort.json
+  .venv/bin/python jobs/post/vorticity.py output/slope_impermeable --series 2.9 4.5 --xlim 2.2 3.2 --out circ.png
 
 SNAPSHOT is a step_NNNNNN.h5 file or an output folder (--time / --step pick the snapshot,
 default the last).
@@ -35,7 +36,10 @@ For a flume case (summary.json has "flume"), --near-bed H also sums omega d0^2 (
 particle's share of the area) over the fluid above the bed (or above the permeable
 layer's surface) by less than H metres, separately for each sign, within --xlim: the
 circulation of the near-bed flow, the measured form of the paper's "large horizontal
-vortex near the bottom under the bore front".
+vortex near the bottom under the bore front". --series T0 T1 does that for every
+snapshot of the output folder between T0 and T1 s instead of drawing one: a CSV (--csv)
+of time, clockwise and anticlockwise circulation and particles in the band, and their
+plot (--out).
 """
 import json
 import os
@@ -84,7 +88,7 @@ def particle_vorticity(pos, vel, re):
     with np.errstate(invalid="ignore", divide="ignore"):
         dudy = (mxx * buy - mxy * bux) / det
         dvdx = (myy * bvx - mxy * bvy) / det
-    omega[ok] = (dvdx - dudy)[ok]
+        omega[ok] = (dvdx - dudy)[ok]
     return omega
 
 
@@ -138,7 +142,12 @@ def main(argv=None):
     ap.add_argument("--dpi", type=int, default=110)
     ap.add_argument("--out", default="vorticity.png")
     ap.add_argument("--json", default=None, help="also write the figures printed to this file")
+    ap.add_argument("--series", type=float, nargs=2, default=None, metavar=("T0", "T1"),
+                    help="near-bed circulation of every snapshot from T0 to T1 s (an output folder of a flume case)")
+    ap.add_argument("--csv", default="vorticity_series.csv", help="the --series table (default: %(default)s)")
     args = ap.parse_args(argv)
+    if args.series:
+        return series(ap, args)
 
     path = mr.pick_snapshot(args.snapshot, args.time, args.step)
     folder = os.path.dirname(os.path.abspath(path))
@@ -176,6 +185,46 @@ def main(argv=None):
     ax.set_ylim(*ylim)
     ax.set_aspect("equal")
     ax.set_title("t = %.3f s" % result["time"], fontsize=9)
+    fig.tight_layout()
+    fig.savefig(args.out, dpi=args.dpi)
+    print("plot: %s" % args.out)
+    return 0
+
+
+def series(ap, args):
+    folder = args.snapshot
+    if not os.path.isfile(os.path.join(folder, "summary.json")):
+        ap.error("--series needs the output folder of a finished flume run (with summary.json): %s" % folder)
+    summary = mr.read_summary(folder)
+    if "flume" not in summary:
+        ap.error("--series: %s is not a flume case (no bed to measure from)" % folder)
+    d0 = args.d0 or summary["d0"]
+    xlim = args.xlim or (summary["flume"]["x_toe"], float("inf"))
+    rows = []
+    for t, path in mr.snapshot_times(folder):
+        if args.series[0] - 1e-9 <= t <= args.series[1] + 1e-9:
+            data = mr.read_snapshot(path)
+            c = near_bed_circulation(data, fluid_vorticity(data, d0, args.re), d0, summary["flume"], xlim, args.near_bed)
+            rows.append((t, c["clockwise"], c["anticlockwise"], c["particles"]))
+    if not rows:
+        ap.error("--series: no snapshot between %g and %g s in %s" % (args.series[0], args.series[1], folder))
+    with open(args.csv, "w") as f:
+        f.write("time,clockwise_m2_s,anticlockwise_m2_s,particles\n")
+        for r in rows:
+            f.write("%.6f,%.6g,%.6g,%d\n" % r)
+    print("%d snapshots, near-bed band %g m, x from %g to %g m: %s" % (len(rows), args.near_bed, xlim[0], xlim[1], args.csv))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    t = np.array([r[0] for r in rows])
+    fig, ax = plt.subplots(figsize=(args.width, 3.2))
+    ax.plot(t, [r[1] for r in rows], label="clockwise")
+    ax.plot(t, [r[2] for r in rows], label="anticlockwise")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel("near-bed circulation (m^2/s)")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(args.out, dpi=args.dpi)
     print("plot: %s" % args.out)
