@@ -239,12 +239,20 @@ def vorticity(runs, out, numbers):
         x_from = br["jet_touchdown"]["x"] if br.get("touchdown") else (br.get("jet_emission") or {}).get("x", x0)
         layer = f.get("permeable_thickness", 0.0)
         times = snapshot_times(d)
+        cache = {}
+
+        def snapshot_and_vorticity(path):
+            # The panels' snapshots are also in the circulation series below: read each once.
+            if path not in cache:
+                data = read_snapshot(path)
+                cache[path] = (data, vt.fluid_vorticity(data, s["d0"], VORTICITY_RE))
+            return cache[path]
+
         series = []
         for row, tau in enumerate(TIMES):
             ax = axes[row, col]
             t, path = nearest(times, t0 + tau)
-            data = read_snapshot(path)
-            om = vt.fluid_vorticity(data, s["d0"], VORTICITY_RE)
+            data, om = snapshot_and_vorticity(path)
             pos = data["position"]
             m = np.isfinite(om) & (pos[:, 0] > x0) & (pos[:, 0] < x1)
             draw_bed(ax, f, x0, x1, layer)
@@ -267,9 +275,8 @@ def vorticity(runs, out, numbers):
         full = []
         for t, path in times:
             if t0 - 0.1 <= t <= t0 + 1.6:
-                data = read_snapshot(path)
-                c = vt.near_bed_circulation(data, vt.fluid_vorticity(data, s["d0"], VORTICITY_RE), s["d0"], f,
-                                            (x_from, x1), NEAR_BED)
+                data, om = snapshot_and_vorticity(path)
+                c = vt.near_bed_circulation(data, om, s["d0"], f, (x_from, x1), NEAR_BED)
                 full.append((t - t0, c["clockwise"], c["anticlockwise"]))
         if full:
             tau_s, cw, acw = (np.array(v) for v in zip(*full))
