@@ -61,7 +61,7 @@ def window(summary, t0):
 
 def draw_bed(ax, f, x0, x1, layer):
     x = np.linspace(x0, x1, 200)
-    bed = np.where(x <= f["x_toe"], 0.0, f["slope"] * (x - f["x_toe"]))
+    bed = vt.bed_height(f, x)
     ax.fill_between(x, bed - 0.2, bed, color="0.75", lw=0)
     if layer > 0:
         drop = layer * math.sqrt(1 + f["slope"] ** 2)
