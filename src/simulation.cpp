@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 
 #include "boundary/surface_gauges.hpp"
+#include "cases/perturb_positions.hpp"
 #include "cases/tank_case.hpp"
 #include "core/check_range.hpp"
 #include "core/collective_status.hpp"
@@ -133,6 +134,9 @@ PetscErrorCode Simulation::initialize() {
   } else {
     PetscCall(build_tank_case(comm_, tank_, walls_, mps_, case_type_ == "dam_break", p_, geometry_));
   }
+  // A restart continues from the checkpoint's positions, which already carry the nudge.
+  if (ckpt_.restart.empty())
+    perturb_fluid_positions(p_, mps_.perturb_positions, static_cast<std::uint64_t>(mps_.perturb_seed));
   // After the case is built: a geometry the options make impossible is an error before
   // anything is created on disk.
   PetscCall(prepare_output_dir());

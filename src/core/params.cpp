@@ -32,6 +32,10 @@ PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p) {
   PetscCall(PetscOptionsInt("-sort_interval", "Steps between reorderings of each rank's particles by cell, for memory locality (0: never), >= 0", nullptr, p.sort_interval, &p.sort_interval, nullptr));
   PetscCall(PetscOptionsInt("-max_particles", "Largest number of particles a case may build (fluid, wall and dummy) [-], >= 1", nullptr, p.max_particles, &p.max_particles, nullptr));
   PetscOptionsEnd();
+  PetscOptionsBegin(comm, nullptr, "Start positions (validation ensembles)", nullptr);
+  PetscCall(PetscOptionsReal("-perturb_positions", "Largest random offset of each fluid particle's start x and y [m], 0 (the lattice) <= eps <= 0.25 d0", nullptr, p.perturb_positions, &p.perturb_positions, nullptr));
+  PetscCall(PetscOptionsInt("-perturb_seed", "Seed of the start offsets; the same seed gives the same offsets on any number of ranks [-], >= 0", nullptr, p.perturb_seed, &p.perturb_seed, nullptr));
+  PetscOptionsEnd();
   p.gradient = grad == 0 ? GradientForm::kLocalMinimum : (grad == 1 ? GradientForm::kPlain : GradientForm::kSymmetric);
   p.clip_negative_pressure = clip == PETSC_TRUE;
   p.ppe_source = source == 0 ? PpeSource::kStandard : PpeSource::kMixed;
@@ -49,6 +53,11 @@ PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p) {
   MPSFLUME_CHECK_RANGE(comm, p.neighbor_skin >= 0 && p.neighbor_skin <= 2, "-neighbor_skin", p.neighbor_skin, "0 <= neighbor_skin <= 2");
   MPSFLUME_CHECK_RANGE(comm, p.sort_interval >= 0, "-sort_interval", p.sort_interval, "sort_interval >= 0");
   MPSFLUME_CHECK_RANGE(comm, p.max_particles >= 1, "-max_particles", p.max_particles, "max_particles >= 1");
+  // A quarter spacing keeps nudged neighbours from overlapping; larger offsets are a
+  // different start, not round-off.
+  MPSFLUME_CHECK_RANGE(comm, p.perturb_positions >= 0 && p.perturb_positions <= 0.25 * p.d0, "-perturb_positions",
+                       p.perturb_positions, "0 <= perturb_positions <= 0.25 d0 = %g m", 0.25 * p.d0);
+  MPSFLUME_CHECK_RANGE(comm, p.perturb_seed >= 0, "-perturb_seed", p.perturb_seed, "perturb_seed >= 0");
   PetscFunctionReturn(0);
 }
 

@@ -32,6 +32,8 @@ struct MpsParams {
   double neighbor_skin = 0.5;   // extra search radius (units of d0) covering one step's motion
   PetscInt sort_interval = 100; // steps between reorderings of the particles by cell; 0: never
   PetscInt max_particles = 100000000;  // guard against a geometry far too large for d0
+  double perturb_positions = 0.0;  // largest nudge of each fluid start coordinate (m); 0: the lattice
+  PetscInt perturb_seed = 0;       // which nudges (any rank count gives the same ones)
 };
 
 struct TimeParams {
