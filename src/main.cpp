@@ -2,8 +2,10 @@
 
 #include <petscsys.h>
 
-#include <cstring>
+#include <strings.h>
+
 #include <string>
+#include <vector>
 
 #include "core/error_report.hpp"
 #include "core/stop_signal.hpp"
@@ -17,16 +19,27 @@ static const char help[] =
 
 namespace {
 
-std::string case_file_from_args(int argc, char **argv) {
-  for (int a = 1; a + 1 < argc; ++a)
-    if (std::strcmp(argv[a], "-options_file_yaml") == 0 || std::strcmp(argv[a], "-options_file") == 0) return argv[a + 1];
-  return "";
+// Every options file, in the order PETSc reads them (PetscOptionsInsertArgs: names matched
+// without regard to case, a file name never starts with '-'), so that an error can name the
+// one that failed.
+std::vector<mpsflume::CaseFile> case_files_from_args(int argc, char **argv) {
+  std::vector<mpsflume::CaseFile> files;
+  for (int a = 1; a + 1 < argc; ++a) {
+    const bool yaml = strcasecmp(argv[a], "-options_file_yaml") == 0;
+    if (!yaml && strcasecmp(argv[a], "-options_file") != 0) continue;
+    if (argv[a + 1][0] == '-') continue;
+    files.push_back({argv[a + 1], yaml});
+    ++a;
+  }
+  return files;
 }
 
-// The case name (output directory default) is the stem of the YAML case file.
+// The case name (output directory default) is the stem of the first case file: later ones
+// layer presets (input/solver/) on it.
 std::string case_name_from_args(int argc, char **argv) {
-  std::string path = case_file_from_args(argc, argv);
-  if (path.empty()) return "";
+  const auto files = case_files_from_args(argc, argv);
+  if (files.empty()) return "";
+  std::string path = files.front().path;
   const auto slash = path.find_last_of('/');
   if (slash != std::string::npos) path = path.substr(slash + 1);
   const auto dot = path.find_last_of('.');
@@ -82,7 +95,7 @@ int exit_status_of_error(PetscErrorCode ierr) {
 
 int main(int argc, char **argv) {
   // Before PetscInitialize, which reads the case file: its errors are reported compactly too.
-  if (mpsflume::push_compact_error_handler(case_file_from_args(argc, argv))) return 1;
+  if (mpsflume::push_compact_error_handler(case_files_from_args(argc, argv))) return 1;
   const PetscErrorCode init = PetscInitialize(&argc, &argv, nullptr, help);
   if (init) return exit_status_of_error(init);
   bool stopped_on_signal = false;

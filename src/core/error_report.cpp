@@ -1,6 +1,9 @@
 #include "core/error_report.hpp"
 
+#include <yaml.h>
+
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <sstream>
@@ -9,7 +12,7 @@ namespace mpsflume {
 namespace {
 
 struct HandlerState {
-  std::string case_file;
+  std::vector<CaseFile> case_files;
   bool printing = true;  // whether this rank reports the error now travelling up the stack
 };
 
@@ -48,6 +51,69 @@ std::string keys_with_value(const std::string &value,
   return keys;
 }
 
+// PETSc 3.18's rule (PetscOptionsFilename in options.c) for an -options_file: YAML when the
+// name ends in ":yaml" (which is not part of the path), ".yaml", ".yml" or ".json", or when the
+// file starts with "%YAML " or "---". Files it reads with its own parser never raise a YAML
+// error, so they are not suspects.
+bool read_as_yaml(const CaseFile &f, std::string *path) {
+  *path = f.path;
+  if (f.yaml) return true;
+  auto ends_with = [](const std::string &s, const char *tail) {
+    const std::size_t n = std::strlen(tail);
+    return s.size() >= n && s.compare(s.size() - n, n, tail) == 0;
+  };
+  if (ends_with(*path, ":yaml")) {
+    path->resize(path->size() - 5);
+    return true;
+  }
+  if (ends_with(*path, ".yaml") || ends_with(*path, ".yml") || ends_with(*path, ".json")) return true;
+  std::FILE *fh = std::fopen(path->c_str(), "r");
+  if (!fh) return false;
+  char head[6] = {};
+  const std::size_t got = std::fread(head, 1, sizeof head, fh);
+  std::fclose(fh);
+  return (got == 6 && std::memcmp(head, "%YAML ", 6) == 0) || (got >= 3 && std::memcmp(head, "---", 3) == 0);
+}
+
+// Why PETSc's YAML reader cannot have taken the file at `path`; "" when libyaml loads it.
+std::string yaml_file_problem(const std::string &path) {
+  std::FILE *fh = std::fopen(path.c_str(), "r");
+  if (!fh) return std::string("it cannot be opened: ") + std::strerror(errno);
+  std::string text;
+  char buf[4096];
+  std::size_t got = 0;
+  while ((got = std::fread(buf, 1, sizeof buf, fh)) > 0) text.append(buf, got);
+  const bool read_failed = std::ferror(fh);
+  const int read_errno = errno;
+  std::fclose(fh);
+  if (read_failed) return std::string("it cannot be read: ") + std::strerror(read_errno);
+  // PETSc hands libyaml the file as a C string: a NUL ends it there.
+  text.resize(std::strlen(text.c_str()));
+
+  yaml_parser_t parser;
+  if (!yaml_parser_initialize(&parser)) return "";
+  yaml_parser_set_input_string(&parser, reinterpret_cast<const unsigned char *>(text.data()), text.size());
+  std::string problem;
+  // PETSc loads every document of the stream, so an error in a later one counts too.
+  for (;;) {
+    yaml_document_t doc;
+    if (!yaml_parser_load(&parser, &doc)) {
+      std::ostringstream why;
+      why << "libyaml: line " << parser.problem_mark.line + 1 << ", column " << parser.problem_mark.column + 1
+          << ": " << (parser.problem ? parser.problem : "cannot load it");
+      if (parser.context)
+        why << " " << parser.context << " that starts at line " << parser.context_mark.line + 1;
+      problem = why.str();
+      break;
+    }
+    const bool end_of_stream = yaml_document_get_root_node(&doc) == nullptr;
+    yaml_document_delete(&doc);
+    if (end_of_stream) break;
+  }
+  yaml_parser_delete(&parser);
+  return problem;
+}
+
 PetscErrorCode compact_handler(MPI_Comm comm, int line, const char *fun, const char *file, PetscErrorCode n,
                                PetscErrorType p, const char *mess, void *) {
   HandlerState &s = state();
@@ -81,10 +147,7 @@ PetscErrorCode compact_handler(MPI_Comm comm, int line, const char *fun, const c
     s.printing = collective ? (explained.empty() ? comm_rank == 0 : world_rank == 0) : true;
     if (!s.printing) return n;
     if (!explained.empty()) text = explained;
-    // PETSc reads the case file inside PetscInitialize and names neither it nor the problem.
-    if (fun && std::strstr(fun, "YAML") && !s.case_file.empty())
-      text += " (case file " + s.case_file + ": check that it exists, is readable and is valid YAML: "
-              "indentation, a ':' after each key, closed brackets and quotes)";
+    if (fun && std::strstr(fun, "YAML")) text += case_file_note(s.case_files);
     const char *kind = nullptr;
     PetscErrorMessage(n, &kind, nullptr);
     char where[32] = "";
@@ -148,8 +211,29 @@ std::string explain_option_type_error(const std::string &message,
   return "";
 }
 
-PetscErrorCode push_compact_error_handler(const std::string &case_file) {
-  state().case_file = case_file;
+std::string case_file_note(const std::vector<CaseFile> &case_files) {
+  static const char advice[] = "indentation, a ':' after each key, closed brackets and quotes";
+  std::vector<std::string> suspects;
+  for (const CaseFile &f : case_files) {
+    std::string path;
+    if (!read_as_yaml(f, &path)) continue;
+    // PETSc reads the files in this order and stops at the first it cannot take.
+    const std::string problem = yaml_file_problem(path);
+    if (!problem.empty())
+      return " (case file " + f.path + ": check that it exists, is readable and is valid YAML: " + advice + "; " +
+             problem + ")";
+    suspects.push_back(f.path);
+  }
+  if (suspects.empty()) return "";
+  if (suspects.size() == 1)
+    return " (case file " + suspects[0] + ": check that it exists, is readable and is valid YAML: " + advice + ")";
+  std::string names;
+  for (const std::string &name : suspects) names += (names.empty() ? "" : ", ") + name;
+  return " (case files " + names + ": check that they exist, are readable and are valid YAML: " + advice + ")";
+}
+
+PetscErrorCode push_compact_error_handler(const std::vector<CaseFile> &case_files) {
+  state().case_files = case_files;
   return PetscPushErrorHandler(compact_handler, nullptr);
 }
 

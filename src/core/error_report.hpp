@@ -13,10 +13,23 @@
 
 namespace mpsflume {
 
-// Not collective. Installs the handler; `case_file` (may be empty) is named in errors that PETSc
-// raises while it reads the case file. Callable before PetscInitialize, so that a missing or
+// An options file named on the command line by -options_file_yaml or -options_file.
+struct CaseFile {
+  std::string path;  // as given on the command line
+  bool yaml = true;  // -options_file_yaml; PETSc reads an -options_file as YAML only by name or content
+};
+
+// Not collective. Installs the handler; `case_files` (all of them, in command-line order; may be
+// empty) are the files it looks through to name the one PETSc's YAML reader stopped on: PETSc
+// names neither the file nor the problem. Callable before PetscInitialize, so that a missing or
 // malformed case file, read inside PetscInitialize, is reported the same way.
-PetscErrorCode push_compact_error_handler(const std::string &case_file);
+PetscErrorCode push_compact_error_handler(const std::vector<CaseFile> &case_files);
+
+// The note the handler appends to a YAML error: the first of `case_files` read as YAML that
+// cannot be opened or read or that libyaml rejects, with the reason; all of those files when
+// each is fine (the error then lies elsewhere, e.g. in what PETSc makes of the YAML); "" when
+// none is read as YAML. Reads the files, so it sees them as they are now, not as PETSc read them.
+std::string case_file_note(const std::vector<CaseFile> &case_files);
 
 // PETSc's own messages for a value of the wrong type ("Input string abc has no numeric value")
 // name the value, not the key. Given the options as (key without '-', value) pairs, returns the

@@ -1,6 +1,7 @@
 """Bad input stops the run before any work, with a message naming the cause.
 
-Each row: extra options, text the error must contain. Every run must exit non-zero
+Each row: extra options, text the error must contain (one string or a list of them) and,
+optionally, text it must not contain. Every run must exit non-zero
 (not by a signal), print the text without PETSc's configure line, and leave the output directory untouched (it is
 never created, or an existing earlier run's files stay as they were).
 """
@@ -17,6 +18,16 @@ os.makedirs(args.workdir, exist_ok=True)
 malformed = os.path.join(args.workdir, "malformed.yaml")
 with open(malformed, "w") as f:
     f.write("case: dam_break\nd0: [0.01\n  tank: : 3\n")
+# Presets layered on the case file (input/solver/): a broken or missing one must be named, not
+# the case file before it, which PETSc read without fault.
+broken_layer = os.path.join(args.workdir, "broken_layer.yaml")
+with open(broken_layer, "w") as f:
+    f.write("ppe_rtol: [1e-8\nd0: 0.01\n")
+missing_layer = os.path.join(args.workdir, "no_such_layer.yaml")
+if os.path.exists(missing_layer):
+    os.remove(missing_layer)
+preset = os.path.join(run_case.ROOT, "input", "solver", "fast.yaml")
+first_blamed = "(case file %s:" % case
 a_file = os.path.join(args.workdir, "a_plain_file")
 with open(a_file, "w") as f:
     f.write("not a directory")
@@ -45,11 +56,22 @@ bad = [
     (["-max_particles", "100"], "more than -max_particles 100"),
     (["-options_file_yaml", "/nonexistent/case.yaml"], "Unable to open YAML option file: /nonexistent/case.yaml"),
     (["-options_file_yaml", malformed], "YAML parser loading error"),
+    (["-options_file_yaml", broken_layer],
+     ["YAML parser loading error", "(case file %s: check that it exists" % broken_layer, "libyaml: line 2,"],
+     first_blamed),
+    (["-options_file_yaml", missing_layer],
+     ["Unable to open YAML option file", "(case file %s: check that it exists" % missing_layer,
+      "it cannot be opened"], first_blamed),
+    # Any number of layers, -options_file too: the first that fails, in command-line order.
+    (["-options_file_yaml", preset, "-options_file", broken_layer, "-options_file_yaml", missing_layer],
+     "(case file %s: check that it exists" % broken_layer, [first_blamed, "(case file %s:" % preset, missing_layer]),
     (["-output_dir", a_file], "exists and is not a directory"),
     (["-output_dir", "/proc/mpsflume_cannot_be_here"], "cannot be created"),
 ]
 failures = []
-for opts, expected in bad:
+for opts, expected, *absent in bad:
+    expected = [expected] if isinstance(expected, str) else expected
+    absent = [a for group in absent for a in ([group] if isinstance(group, str) else group)]
     out = os.path.join(args.workdir, "bad_input")
     if os.path.isdir(out):
         shutil.rmtree(out)
@@ -57,9 +79,12 @@ for opts, expected in bad:
     res = subprocess.run(cmd, capture_output=True, text=True)
     text = res.stdout + res.stderr
     # Compact errors: PETSc's configure line is not printed.
-    ok = res.returncode > 0 and expected in text and not os.path.exists(out) and "Configure options" not in text
+    names_cause = all(e in text for e in expected) and not any(a in text for a in absent)
+    ok = res.returncode > 0 and names_cause and not os.path.exists(out) and "Configure options" not in text
     run_case.check(ok, "%s: exit %d, message names the cause: %s, no output written: %s"
-                   % (" ".join(opts), res.returncode, expected in text, not os.path.exists(out)), failures)
+                   % (" ".join(opts), res.returncode, names_cause, not os.path.exists(out)), failures)
+    if not names_cause:
+        print(text.strip().splitlines()[0] if text.strip() else "(no output)", flush=True)
 
 # An earlier run's output is refused, and left exactly as it was.
 out = os.path.join(args.workdir, "earlier_run")
