@@ -9,3 +9,8 @@ set_tests_properties(job_scripts_chain_restart_and_signals PROPERTIES ENVIRONMEN
 add_test(NAME vorticity_matches_linear_and_lamb_oseen_fields
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vorticity_check.py)
 set_tests_properties(vorticity_matches_linear_and_lamb_oseen_fields PROPERTIES TIMEOUT 120 LABELS jobs)
+
+# The validation ensembles' criteria records and table (no solver run).
+add_test(NAME ensemble_table_reports_values_spread_and_margins
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_table_check.py)
+set_tests_properties(ensemble_table_reports_values_spread_and_margins PROPERTIES TIMEOUT 60 LABELS jobs)

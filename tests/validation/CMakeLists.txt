@@ -1,5 +1,7 @@
 # Validation: real runs of the executable on small cases, checked against analytic
-# solutions and experiments by the scripts next to this file.
+# solutions and experiments by the scripts next to this file. Each runs one member of its
+# ensemble here; tests/validation/ensemble.py runs the others on demand (docs/validation.md,
+# "Ensembles").
 function(mpsflume_validation name script nprocs timeout)
   add_test(NAME ${name}
            COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} --exe ${MPSFLUME_EXE}
@@ -12,7 +14,9 @@ mpsflume_validation(hydrostatic_pressure_matches_rho_g_depth hydrostatic_check.p
 mpsflume_validation(dam_break_front_matches_martin_moyce dam_break_check.py 2 900)
 mpsflume_validation(bad_input_stops_before_any_work bad_input_check.py 1 120)
 mpsflume_validation(cnoidal_wave_matches_theory_at_uniform_depth cnoidal_uniform_check.py 2 1500)
-mpsflume_validation(slope_runup_is_smaller_on_the_permeable_slope slope_runup_check.py 2 1800)
+# The two slopes run side by side on one rank each: two processors.
+mpsflume_validation(slope_runup_is_smaller_on_the_permeable_slope slope_runup_check.py 1 1800)
+set_tests_properties(slope_runup_is_smaller_on_the_permeable_slope PROCESSORS 2)
 mpsflume_validation(failing_runs_stop_clearly_and_keep_earlier_output run_failure_check.py 2 600)
 
 # A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4

@@ -3,9 +3,15 @@
 Run coarse (d0 = 1 cm, h = 0.3 m) so the check fits in CI; the criteria are those of the
 issue: time-averaged bottom pressure within 5% of rho g h, L2 pressure error against
 rho g (h - y) below 10%, no particle leaves the tank, and the speed stays small.
+
+The pressure of the paper's scheme swings from step to step about the hydrostatic value, by
+up to rho g h in a step, irregularly. An average over snapshots a few steps apart samples
+those swings and its result moves by several percent with round-off (snapshots every 5
+steps gave +1.9 % and +4.6 % with two builds of the same scheme). So the average is over
+every step of the window: a snapshot at every step (dt = dt_max = 2 ms throughout, the
+Courant limit being 5 ms at the jitter's speeds), 250 steps.
 """
 import math
-import sys
 
 import numpy as np
 
@@ -18,9 +24,9 @@ t_settle = 10.0 * math.sqrt(h / g)  # the issue's settling time, 1.75 s here
 t_end = t_settle + 0.5              # average over the last 0.5 s (about 3 sqrt(h/g))
 out = run_case.run(args, "hydrostatic.yaml",
                    ["-d0", d0, "-tank_width", width, "-tank_height", 0.4, "-water_depth", h,
-                    "-end_time", t_end, "-output_interval", 0.01, "-dt_max", 0.002], "hydrostatic")
+                    "-end_time", t_end, "-output_interval", 0.002, "-dt_max", 0.002], "hydrostatic")
 
-failures = []
+crit = run_case.Criteria(args)
 bottom, umax_late, rms_late, escaped = [], 0.0, 0.0, 0
 p_sum, n_samples, y_ref = None, 0, None
 for path in snapshot_files(out):
@@ -43,26 +49,19 @@ for path in snapshot_files(out):
     n_samples += 1
 
 p_bottom = float(np.mean(bottom))
-err_bottom = abs(p_bottom - rho * g * h) / (rho * g * h)
-run_case.check(len(bottom) >= 40, "at least 40 snapshots after settling (%d)" % len(bottom), failures)
-run_case.check(err_bottom < 0.05, "time-averaged bottom pressure %.1f Pa vs rho g h = %.1f Pa: error %.2f%% < 5%%"
-               % (p_bottom, rho * g * h, 100 * err_bottom), failures)
+crit.require(len(bottom) >= 200, "a snapshot at every step after settling (%d, at least 200)" % len(bottom))
+crit.bounded("time-averaged bottom pressure / rho g h = %.1f Pa" % (rho * g * h), p_bottom / (rho * g * h), 0.95, 1.05)
 p_mean = p_sum / n_samples
 p_ref = rho * g * (h - y_ref)
 l2 = float(np.sqrt(np.sum((p_mean - p_ref) ** 2) / np.sum(p_ref ** 2)))
-run_case.check(l2 < 0.10, "L2 error of the time-averaged fluid pressure against rho g (h - y): %.2f%% < 10%%"
-               % (100 * l2), failures)
-run_case.check(escaped == 0, "no fluid particle leaves the tank (%d outside)" % escaped, failures)
+crit.bounded("L2 error of the time-averaged fluid pressure against rho g (h - y)", l2, None, 0.10)
+crit.require(escaped == 0, "no fluid particle leaves the tank (%d outside)" % escaped)
 # Water at rest: the standard MPS pressure (local-minimum gradient) keeps the particles
 # jittering; measured here the fastest particle reaches about 20% of the velocity scale
 # sqrt(g h) = 1.7 m/s (a surface particle) and the RMS speed about 5%. A wrong pressure
 # (sign, scale or a missing wall) drops the column in free fall or makes it slosh at
 # order sqrt(g h), so the bounds are 25% of sqrt(g h) for the fastest particle and 10%
 # for the RMS speed.
-bound = 0.25 * math.sqrt(g * h)
-run_case.check(umax_late < bound, "max speed after settling %.3f m/s < %.3f m/s (25%% of sqrt(g h))"
-               % (umax_late, bound), failures)
-rms_bound = 0.10 * math.sqrt(g * h)
-run_case.check(rms_late < rms_bound, "largest RMS fluid speed after settling %.4f m/s < %.4f m/s (10%% of sqrt(g h))"
-               % (rms_late, rms_bound), failures)
-sys.exit(1 if failures else 0)
+crit.bounded("max speed after settling / sqrt(g h)", umax_late / math.sqrt(g * h), None, 0.25)
+crit.bounded("largest RMS fluid speed after settling / sqrt(g h)", rms_late / math.sqrt(g * h), None, 0.10)
+crit.finish({"bottom_pressure": p_bottom, "l2": l2, "umax": umax_late, "rms": rms_late})
