@@ -16,7 +16,7 @@ mpsflume_validation(bad_input_stops_before_any_work bad_input_check.py 1 120)
 mpsflume_validation(cnoidal_wave_matches_theory_at_uniform_depth cnoidal_uniform_check.py 2 1500)
 # The two slopes run side by side on one rank each: two processors.
 mpsflume_validation(slope_runup_is_smaller_on_the_permeable_slope slope_runup_check.py 1 1800)
-set_tests_properties(slope_runup_is_smaller_on_the_permeable_slope PROCESSORS 2)
+set_tests_properties(slope_runup_is_smaller_on_the_permeable_slope PROPERTIES PROCESSORS 2)
 mpsflume_validation(failing_runs_stop_clearly_and_keep_earlier_output run_failure_check.py 2 600)
 
 # A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4

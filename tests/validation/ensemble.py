@@ -135,7 +135,10 @@ def main():
         if name not in CHECKS and name not in MEMBERS:
             sys.exit("unknown check or member %r" % name)
     env_fix = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
-               "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_hwloc_base_binding_policy": "none"}
+               "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_hwloc_base_binding_policy": "none",
+               # Members may run side by side with more ranks than cores: a waiting rank
+               # yields its core instead of spinning on it.
+               "OMPI_MCA_mpi_yield_when_idle": "1"}
     for k, v in env_fix.items():
         os.environ.setdefault(k, v)
     failed = 0
