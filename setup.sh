@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # One command on a fresh Debian 12 machine: install the packages, build, create the Python
 # environment .venv (Debian's h5py, numpy, scipy and matplotlib, nothing downloaded) for the
-# scripts under jobs/, and run the default case, the permeable 1/10 slope at a coarse
-# spacing (d0 = 1 cm) to t = 3 s, on all local cores.
+# scripts under jobs/, and run the default case: the permeable 1/10 slope and, beside it for
+# the comparison the paper makes, the impermeable one, both at a coarse spacing (d0 = 1 cm)
+# to t = 3.6 s, so that the first wave has broken; then report both breakers and draw them.
 set -euo pipefail
 cd "$(dirname "$0")"
 SUDO=""
@@ -18,11 +19,35 @@ if [ ! -x .venv/bin/python ]; then /usr/bin/python3 -m venv --system-site-packag
 .venv/bin/python -c "import h5py, numpy, scipy, matplotlib" ||
   { echo "setup.sh: .venv cannot import h5py, numpy, scipy and matplotlib" >&2; exit 1; }
 if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
-# About 3000 steps of 6000 particles: about 5 minutes on 2 cores.
-if ! mpirun -n "$(nproc)" build/mpsflume -options_file_yaml input/slope_permeable.yaml -d0 0.01 -end_time 3 \
-    -output_dir output/slope_permeable -output_overwrite; then
-  echo "setup.sh: the build is fine, but the permeable-slope run failed; its message is above" >&2
-  exit 1
-fi
-echo "Output in output/slope_permeable; plot it with e.g."
-echo "  .venv/bin/python jobs/post/snapshot.py output/slope_permeable --color speed --out slope.png"
+# Each run holds about 6000 particles for 3600 steps: together about 5 minutes on 2 cores.
+# t = 3.6 s takes the first wave past its breaking (about 3.1 s) to its maximum runup; the
+# 0.02 s outputs put a snapshot within 0.01 s of the breaker.
+NP=$(( $(nproc) / 2 )); [ $NP -ge 1 ] || NP=1
+# Each mpirun would bind its ranks to cores counted from core 0: both runs on the same cores.
+export OMPI_MCA_hwloc_base_binding_policy=none
+mkdir -p output
+declare -A PIDS
+for c in slope_permeable slope_impermeable; do
+  mpirun -n "$NP" build/mpsflume -options_file_yaml "input/$c.yaml" -d0 0.01 -end_time 3.6 -output_interval 0.02 \
+    -output_dir "output/$c" -output_overwrite > "output/$c.log" 2>&1 &
+  PIDS[$c]=$!
+done
+echo "Running input/slope_permeable.yaml and input/slope_impermeable.yaml at d0 = 1 cm to t = 3.6 s," \
+  "$NP rank(s) each (about 5 minutes on 2 cores); logs in output/slope_permeable.log and output/slope_impermeable.log"
+FAILED=""
+for c in slope_permeable slope_impermeable; do
+  if ! wait "${PIDS[$c]}"; then FAILED="$FAILED $c"; fi
+done
+for c in $FAILED; do
+  echo "setup.sh: the build is fine, but the $c run failed; the end of output/$c.log:" >&2
+  tail -n 20 "output/$c.log" >&2
+done
+[ -z "$FAILED" ] || exit 1
+.venv/bin/python jobs/post/breaker_report.py output/slope_permeable output/slope_impermeable --out output/breaker.png
+echo
+echo "Output in output/slope_permeable and output/slope_impermeable; the two breakers are drawn in"
+echo "output/breaker.png. At d0 = 1 cm the impermeable slope's wave plunges; the permeable one's stays"
+echo "a steep crest (its overhang is smaller than the breaker detector counts). At the paper's spacing"
+echo "(jobs/paper/run_cases.sh) both plunge. Redraw the figure, or plot a snapshot, with e.g."
+echo "  .venv/bin/python jobs/post/breaker_report.py output/slope_permeable output/slope_impermeable --out breaker.png"
+echo "  .venv/bin/python jobs/post/snapshot.py output/slope_permeable --time 3.3 --color speed --out slope.png"

@@ -14,3 +14,8 @@ set_tests_properties(vorticity_matches_linear_and_lamb_oseen_fields PROPERTIES T
 add_test(NAME ensemble_table_reports_values_spread_and_margins
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ensemble_table_check.py)
 set_tests_properties(ensemble_table_reports_values_spread_and_margins PROPERTIES TIMEOUT 60 LABELS jobs)
+
+# The breaker report of setup.sh's two runs, on made-up run folders (no solver run).
+add_test(NAME breaker_report_picks_breaker_time_snapshot_and_draws
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/breaker_report_check.py)
+set_tests_properties(breaker_report_picks_breaker_time_snapshot_and_draws PROPERTIES TIMEOUT 120 LABELS jobs)
