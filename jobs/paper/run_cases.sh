@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
 # The paper's cases at its resolution (d0 = 0.5 cm), then its figures:
-#   jobs/paper/run_cases.sh [RUNS_DIR] [NP]
+#   jobs/paper/run_cases.sh [RUNS_DIR] [NP] [EXTRA_NP ...]
 # RUNS_DIR (default output/paper) receives slope_impermeable/, slope_permeable/ and
 # cnoidal_uniform/; the figures and numbers.json go to RUNS_DIR/figures. Each slope run
 # holds about 20 000 particles for 5 s of simulated time: of the order of an hour per case
 # on one core of a laptop-class machine; NP ranks per case (default 1) divide that.
+# Each EXTRA_NP runs both slopes again on that many ranks into RUNS_DIR/npN/ (the breaker
+# must not depend on the rank count: docs/validation.md), after the first set; the breaker
+# records and runups of every slope run are printed at the end (jobs/post/breaker_report.py).
 # Outputs every 0.02 s so the figures can pick times 0.15 ... 1.5 s after the jet.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 RUNS=${1:-output/paper}
 NP=${2:-1}
+EXTRA_NP=("${@:3}")
 EXE=${MPSFLUME_EXE:-build/mpsflume}
 PY=${MPSFLUME_PYTHON:-.venv/bin/python}
 [ -x "$PY" ] || PY=python3
@@ -25,4 +29,15 @@ done
 mpirun -n "$NP" "$EXE" -options_file_yaml input/cnoidal_uniform.yaml -output_interval 0.05 \
   -output_dir "$RUNS/cnoidal_uniform" -output_overwrite > "$RUNS/cnoidal_uniform.log" 2>&1
 wait
+SLOPE_RUNS=("$RUNS/slope_impermeable" "$RUNS/slope_permeable")
+for n in "${EXTRA_NP[@]}"; do
+  mkdir -p "$RUNS/np$n"
+  for c in slope_impermeable slope_permeable; do
+    mpirun -n "$n" "$EXE" -options_file_yaml "input/$c.yaml" -end_time 5.0 -output_interval 0.02 \
+      -output_dir "$RUNS/np$n/$c" -output_overwrite > "$RUNS/np$n/$c.log" 2>&1 &
+    SLOPE_RUNS+=("$RUNS/np$n/$c")
+  done
+  wait
+done
 "$PY" jobs/paper/figures.py "$RUNS" "$RUNS/figures"
+"$PY" jobs/post/breaker_report.py "${SLOPE_RUNS[@]}"
