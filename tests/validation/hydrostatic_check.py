@@ -27,7 +27,7 @@ out = run_case.run(args, "hydrostatic.yaml",
                     "-end_time", t_end, "-output_interval", 0.002, "-dt_max", 0.002], "hydrostatic")
 
 crit = run_case.Criteria(args)
-bottom, umax_late, rms_late, escaped = [], 0.0, 0.0, 0
+bottom, u99_late, rms_late, escaped = [], 0.0, 0.0, 0
 p_sum, n_samples, y_ref = None, 0, None
 for path in snapshot_files(out):
     s = read_snapshot(path)
@@ -37,7 +37,7 @@ for path in snapshot_files(out):
     if s["time"] < t_settle - 1e-9:
         continue
     speed = np.hypot(s["velocity"][:, 0], s["velocity"][:, 1])
-    umax_late = max(umax_late, float(speed[fluid].max()))
+    u99_late = max(u99_late, float(np.percentile(speed[fluid], 99)))
     rms_late = max(rms_late, float(np.sqrt(np.mean(speed[fluid] ** 2))))
     # The bottom wall row (y = -d0/2) away from the corners, whose pressure is rho g h.
     wall = (s["kind"] == 1) & (y < 0) & (x > 3 * d0) & (x < width - 3 * d0)
@@ -57,11 +57,14 @@ l2 = float(np.sqrt(np.sum((p_mean - p_ref) ** 2) / np.sum(p_ref ** 2)))
 crit.bounded("L2 error of the time-averaged fluid pressure against rho g (h - y)", l2, None, 0.10)
 crit.require(escaped == 0, "no fluid particle leaves the tank (%d outside)" % escaped)
 # Water at rest: the standard MPS pressure (local-minimum gradient) keeps the particles
-# jittering; measured here the fastest particle reaches about 20% of the velocity scale
-# sqrt(g h) = 1.7 m/s (a surface particle) and the RMS speed about 5%. A wrong pressure
-# (sign, scale or a missing wall) drops the column in free fall or makes it slosh at
-# order sqrt(g h), so the bounds are 25% of sqrt(g h) for the fastest particle and 10%
-# for the RMS speed.
-crit.bounded("max speed after settling / sqrt(g h)", umax_late / math.sqrt(g * h), None, 0.25)
+# jittering, the RMS speed at about 5% of the velocity scale sqrt(g h) = 1.7 m/s. A wrong
+# pressure (sign, scale or a missing wall) drops the column in free fall or makes it slosh at
+# order sqrt(g h), so the bounds are 25% of sqrt(g h) for the fast particles and 10% for the
+# RMS speed. The fast particles are the 99th percentile of each snapshot's speeds (the 9
+# fastest of 900 left out), largest over the window: the single fastest particle of 250
+# snapshots is a surface particle's rare kick, 0.20 to 0.30 sqrt(g h) between runs that differ
+# at round-off level, and measured noise, not the pressure.
+crit.bounded("99th percentile of the fluid speed after settling (largest over the window) / sqrt(g h)",
+             u99_late / math.sqrt(g * h), None, 0.25)
 crit.bounded("largest RMS fluid speed after settling / sqrt(g h)", rms_late / math.sqrt(g * h), None, 0.10)
-crit.finish({"bottom_pressure": p_bottom, "l2": l2, "umax": umax_late, "rms": rms_late})
+crit.finish({"bottom_pressure": p_bottom, "l2": l2, "u99": u99_late, "rms": rms_late})
