@@ -54,6 +54,8 @@ bad = [
     (["-d0", "nan"], "-d0 = nan. is out of range"),
     (["-dt_min", "0.001"], "-dt_min = 0.001 is out of range: allowed 0 < dt_min <= dt_max"),
     (["-max_particles", "100"], "more than -max_particles 100"),
+    (["-perturb_positions", "0.01"], "-perturb_positions = 0.01 is out of range: allowed 0 <= perturb_positions <= 0.25 d0"),
+    (["-perturb_seed", "-1"], "-perturb_seed = -1. is out of range"),
     (["-options_file_yaml", "/nonexistent/case.yaml"], "Unable to open YAML option file: /nonexistent/case.yaml"),
     (["-options_file_yaml", malformed], "YAML parser loading error"),
     (["-options_file_yaml", broken_layer],
