@@ -46,8 +46,8 @@ done
 .venv/bin/python jobs/post/breaker_report.py output/slope_permeable output/slope_impermeable --out output/breaker.png
 echo
 echo "Output in output/slope_permeable and output/slope_impermeable; the two breakers are drawn in"
-echo "output/breaker.png. At d0 = 1 cm the impermeable slope's wave plunges; the permeable one's stays"
-echo "a steep crest (its overhang is smaller than the breaker detector counts). At the paper's spacing"
+echo "output/breaker.png. At d0 = 1 cm the impermeable slope's crest overturns (whether the detector counts"
+echo "it depends on round-off at this spacing); the permeable one's stays a steep crest. At the paper's spacing"
 echo "(jobs/paper/run_cases.sh) both plunge. Redraw the figure, or plot a snapshot, with e.g."
 echo "  .venv/bin/python jobs/post/breaker_report.py output/slope_permeable output/slope_impermeable --out breaker.png"
 echo "  .venv/bin/python jobs/post/snapshot.py output/slope_permeable --time 3.3 --color speed --out slope.png"

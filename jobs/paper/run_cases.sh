@@ -22,22 +22,39 @@ mkdir -p "$RUNS"
 # The three runs go side by side; each mpirun would bind its ranks to cores counted from
 # core 0, all three on the same cores.
 export OMPI_MCA_hwloc_base_binding_policy=none
+# Waits for the runs started in the background and names every one that failed, with its log.
+declare -A PIDS
+wait_runs() {
+  local failed=0 dir
+  for dir in "${!PIDS[@]}"; do
+    if ! wait "${PIDS[$dir]}"; then
+      echo "run_cases.sh: the run into $dir failed; the end of $dir.log:" >&2
+      tail -n 20 "$dir.log" >&2
+      failed=1
+    fi
+  done
+  PIDS=()
+  return $failed
+}
 for c in slope_impermeable slope_permeable; do
   mpirun -n "$NP" "$EXE" -options_file_yaml "input/$c.yaml" -end_time 5.0 -output_interval 0.02 \
     -output_dir "$RUNS/$c" -output_overwrite > "$RUNS/$c.log" 2>&1 &
+  PIDS["$RUNS/$c"]=$!
 done
 mpirun -n "$NP" "$EXE" -options_file_yaml input/cnoidal_uniform.yaml -output_interval 0.05 \
-  -output_dir "$RUNS/cnoidal_uniform" -output_overwrite > "$RUNS/cnoidal_uniform.log" 2>&1
-wait
+  -output_dir "$RUNS/cnoidal_uniform" -output_overwrite > "$RUNS/cnoidal_uniform.log" 2>&1 &
+PIDS["$RUNS/cnoidal_uniform"]=$!
+wait_runs
 SLOPE_RUNS=("$RUNS/slope_impermeable" "$RUNS/slope_permeable")
 for n in "${EXTRA_NP[@]}"; do
   mkdir -p "$RUNS/np$n"
   for c in slope_impermeable slope_permeable; do
     mpirun -n "$n" "$EXE" -options_file_yaml "input/$c.yaml" -end_time 5.0 -output_interval 0.02 \
       -output_dir "$RUNS/np$n/$c" -output_overwrite > "$RUNS/np$n/$c.log" 2>&1 &
+    PIDS["$RUNS/np$n/$c"]=$!
     SLOPE_RUNS+=("$RUNS/np$n/$c")
   done
-  wait
+  wait_runs
 done
 "$PY" jobs/paper/figures.py "$RUNS" "$RUNS/figures"
 "$PY" jobs/post/breaker_report.py "${SLOPE_RUNS[@]}"

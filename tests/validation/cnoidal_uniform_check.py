@@ -5,11 +5,11 @@ cnoidal theory applies, so it cannot check the theory (it is reproduced in docs/
 This check takes a wave far from breaking and well inside the cnoidal range: h = 0.2 m,
 H = 0.05 m (H/h = 0.25), T = 2 s: L = 2.81 m, C = 1.404 m/s, Ursell number 49. It runs in the
 same flat channel (input/cnoidal_uniform.yaml with the depth, height and period set here),
-4.5 m long with a 1.5 m damping zone before the end wall, so that what the end reflects is
+4.8 m long with a 1.6 m damping zone before the end wall, so that what the end reflects is
 damped before it reaches the gauges. d0 = 1 cm: 20 particles over the depth, 5 over the height.
 
-Two gauges, x1 = 0.7 m (past the paddle's evanescent modes, which decay over about 2 h) and
-x2 = x1 + 0.6 L = 2.385 m: 0.6 of a wavelength apart, so that the lag between their records is
+Two gauges, x1 = 1.0 m (5 h from the paddle: past its evanescent modes and its start-up
+transient, docs/validation.md) and x2 = x1 + 0.6 L = 2.685 m: 0.6 of a wavelength apart, so that the lag between their records is
 not ambiguous by a period. Waves are taken from the first one that left the paddle after the
 one-period ramp (x / C + 1.5 T) to the end of the run, in whole periods.
 

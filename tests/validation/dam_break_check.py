@@ -10,7 +10,8 @@ simulation's instantaneous release does not have: the measured front lags the si
 by a near-constant delay once the surge runs (docs/validation.md, "Dam break"). The
 criteria, as decided for this test:
 - one start delay dT is fitted (least squares of Z over the data points in 0.8 <= T <= 3,
-  searched over 0 to 1, a band wider than the allowed one so that the bound can fail):
+  searched over -0.5 to 1, wider than the allowed band on both sides so that either bound
+  can fail):
   0 <= dT <= 0.35;
 - with the simulation delayed by dT, every data point in 0.8 <= T <= 3 is within 0.10 in Z
   (twice the data's reading uncertainty of 0.05);
@@ -37,7 +38,7 @@ def front_series(out, d0, L):
     return np.array(times), np.array(fronts)
 
 
-def fit_delay(T_sim, Z_sim, T_ref, Z_ref, band=(0.0, 1.0), step=0.001):
+def fit_delay(T_sim, Z_sim, T_ref, Z_ref, band=(-0.5, 1.0), step=0.001):
     """The delay dT minimising the squared misfit of Z_sim(T - dT) against the data."""
     best = None
     for dT in np.arange(band[0], band[1] + 0.5 * step, step):

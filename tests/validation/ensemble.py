@@ -19,6 +19,7 @@ A member whose results are already in --workdir is not run again (--rerun to for
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -60,6 +61,9 @@ def run_member(args, check, member):
     if os.path.exists(results) and not args.rerun and not args.analyse_only:
         return results, None
     os.makedirs(wd, exist_ok=True)
+    # A member that crashes must not leave an earlier run's results to be tabulated.
+    if os.path.exists(results):
+        os.remove(results)
     cmd = [sys.executable, os.path.join(HERE, script), "--exe", args.exe, "--mpiexec", args.mpiexec,
            "--np", str(nprocs), "--workdir", wd, "--results", results, "--opts", " ".join(opts)] + extra + (["--analyse-only"] if args.analyse_only else [])
     log = os.path.join(args.workdir, check, member + ".log")
@@ -102,14 +106,17 @@ def table(args, checks, members):
                     vals.append(None)
                     continue
                 vals.append(c["value"])
-                if c.get("relative_margin") is not None:
-                    rel.append(c["relative_margin"])
+                # A NaN value has no margin: it failed, and counts as the worst.
+                rel.append(c["relative_margin"] if c.get("relative_margin") is not None else float("-inf"))
                 lo, hi = c.get("lo"), c.get("hi")
                 band = "%s to %s %s" % ("" if lo is None else "%.4g" % lo, "" if hi is None else "%.4g" % hi,
                                         c.get("unit", ""))
-            shown = [v for v in vals if v is not None]
+            shown = [v for v in vals if v is not None and math.isfinite(v)]
             spread = max(shown) - min(shown) if shown else float("nan")
-            least = "%.0f%%" % (100 * min(rel)) if rel else "-"
+            if any(v is None for v in vals) or len(shown) < len(vals):
+                least = "FAIL (a member lacks it)" if any(v is None for v in vals) else "FAIL (NaN)"
+            else:
+                least = "%.0f%%" % (100 * min(rel)) if rel else "-"
             lines.append("| %s | %s | %s | %.3g | %s |" % (
                 name.replace("|", "\\|"), band.strip(), " | ".join("-" if v is None else "%.4g" % v for v in vals), spread, least))
         lines.append("")
@@ -132,9 +139,12 @@ def main():
     args.exe = os.path.abspath(args.exe)
     checks = [c for c in args.checks.split(",") if c]
     members = [m for m in args.members.split(",") if m]
-    for name in checks + members:
-        if name not in CHECKS and name not in MEMBERS:
-            sys.exit("unknown check or member %r" % name)
+    for name in checks:
+        if name not in CHECKS:
+            sys.exit("unknown check %r (one of %s)" % (name, ", ".join(CHECKS)))
+    for name in members:
+        if name not in MEMBERS:
+            sys.exit("unknown member %r (one of %s)" % (name, ", ".join(MEMBERS)))
     env_fix = {"OMPI_ALLOW_RUN_AS_ROOT": "1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM": "1",
                "OMPI_MCA_rmaps_base_oversubscribe": "1", "OMPI_MCA_hwloc_base_binding_policy": "none",
                # Members may run side by side with more ranks than cores: a waiting rank

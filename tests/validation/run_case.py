@@ -30,7 +30,9 @@ def parse_args(description):
 def run(args, case_file, options, name):
     """Run a case with extra options; return its output directory. Fails on non-zero exit."""
     out = os.path.join(args.workdir, name)
-    if args.analyse_only and os.path.exists(os.path.join(out, "summary.json")):
+    if args.analyse_only:
+        if not os.path.exists(os.path.join(out, "summary.json")):
+            sys.exit("--analyse-only: no finished run to analyse in %s" % out)
         return out
     if os.path.isdir(out):
         shutil.rmtree(out)

@@ -46,7 +46,9 @@ procs, outs = {}, {}
 for name, case in cases.items():
     out = os.path.join(args.workdir, "slope_" + name)
     outs[name] = out
-    if args.analyse_only and os.path.exists(os.path.join(out, "summary.json")):
+    if args.analyse_only:
+        if not os.path.exists(os.path.join(out, "summary.json")):
+            sys.exit("--analyse-only: no finished run to analyse in %s" % out)
         continue
     if os.path.isdir(out):
         shutil.rmtree(out)
@@ -98,7 +100,7 @@ def surface_top(x, y, edges, gap):
     return top
 
 
-def break_point(out, x0, t0=2.3, t1=3.6):
+def break_point(out, x0, t0=2.0, t1=3.6):
     """Where and when the first wave's crest is highest over the slope, x0 to the shoreline.
 
     The crest elevation of each 2 d0 column is the highest top of its water column above still
