@@ -39,7 +39,6 @@ import run_case
 H_WAVE, T_WAVE, DEPTH = 0.05, 2.0, 0.2
 LENGTH, DAMPING = 4.8, 1.6
 X1 = 1.0
-DT_MAX = 0.002
 
 
 def crest_fraction_theory(theory, H):
@@ -76,11 +75,14 @@ def front_face_mid(ts, e):
 def main():
     args = run_case.parse_args(__doc__)
     d0 = args.d0 if args.d0 else 0.01
+    # 2 ms at 1 cm (the Courant limit at these speeds is about 5 ms there); the step scales
+    # with the spacing: at 5 mm a 2 ms step blew up within 0.6 s.
+    dt_max = 0.2 * d0
     out0 = None
     # Theory first (a zero-step run prints and records it), so that the gauges and the end
     # time follow from the wavelength and celerity the wavemaker will make.
     base = ["-d0", d0, "-flume_depth", DEPTH, "-wave_height", H_WAVE, "-wave_period", T_WAVE,
-            "-flume_length", LENGTH, "-damping_length", DAMPING, "-dt_max", DT_MAX]
+            "-flume_length", LENGTH, "-damping_length", DAMPING, "-dt_max", dt_max]
     out0 = run_case.run(args, "cnoidal_uniform.yaml", base + ["-max_steps", 0, "-output_interval", 0], "cnoidal_theory")
     th = json.load(open(os.path.join(out0, "summary.json")))["wave"]["theory"]
     L, C = th["wavelength"], th["celerity"]

@@ -10,15 +10,16 @@ Criteria (each measured so that runs differing at round-off level agree: the ens
 docs/validation.md, "Ensembles", gives their spread):
 - both runs complete (no particle lost through the bed, no blow-up: the run itself stops
   with an error on either);
-- where and when the first wave breaks on the impermeable slope: the break point, where the
-  crest of the first full wave stands highest over the slope (the envelope of the water
-  column's top above still water, snapshots every 0.02 s; function break_point), between
-  x = 1.3 m and 2.4 m (still water 12 cm to 1 cm deep: inside the surf zone, not at the
-  search window's edges), at 2.3-3.3 s, the crest there 0.5 to 1.2 H0 above still water.
-  The breaker detector's first overhang is printed but not asserted: at this spacing the
-  crest is two or three particles thick, and whether it folds over enough cells changes
-  with the solve's round-off (with input/solver/l1_smoother.yaml the detector saw none,
-  docs/performance.md); the overhang and touchdown are shown at the paper's spacing;
+- where and when the first wave's crest overturns on the impermeable slope: the first
+  overhang that lasts, i.e. the first of 4 consecutive probes (0.04 s) at which the breaker
+  detector sees covered air under the body on the slope (toe to 0.5 m past the still-water
+  shoreline, after the ramp-up ripples: t > 2 s). Its time within 2.7-3.2 s and the jet tip
+  within x = 1.9-2.4 m: the paper-spacing run's jet emission, 2.95 s at x = 2.125 m
+  (docs/validation.md), +-0.25 s and +-0.25 m. The detector's own jet (at least
+  -breaker_min_cells covered cells) is printed but not asserted: at this spacing the crest
+  is two or three particles thick, and whether it covers three cells changes with the
+  solve's round-off (with input/solver/l1_smoother.yaml it covers no more than two); how
+  long an overhang lasts does not. The touchdown is shown at the paper's spacing;
 - the maximum runup over the run on the permeable slope is smaller than on the impermeable
   slope (the paper's main observation): their ratio below 1;
 - the impermeable maximum runup against Hunt's formula R = xi0 H0 (xi0 = 0.55 here,
@@ -37,7 +38,6 @@ import sys
 import numpy as np
 
 import run_case
-from mpsflume_read import read_snapshot, snapshot_times
 
 args = run_case.parse_args(__doc__)
 d0, t_end = (args.d0 or 0.01), 4.0
@@ -54,7 +54,7 @@ for name, case in cases.items():
         shutil.rmtree(out)
     # --np is the ranks of each run; the two run side by side.
     cmd = [args.mpiexec, "-n", str(args.np), args.exe, "-options_file_yaml", os.path.join(run_case.ROOT, "input", case),
-           "-d0", str(d0), "-end_time", str(t_end), "-output_interval", "0.02", "-output_dir", out,
+           "-d0", str(d0), "-end_time", str(t_end), "-output_interval", "0.5", "-output_dir", out,
            "-log_interval", "500"] + args.opts.split()
     print(" ".join(cmd), flush=True)
     procs[name] = subprocess.Popen(cmd)
@@ -86,48 +86,26 @@ def first_overhang(out, min_cells):
     return float(b["time"][k]), float(b["jet_tip_x"][k])
 
 
-def surface_top(x, y, edges, gap):
-    """Top of the water column in each x bin: the highest particle joined to the lowest one with
-    no vertical gap over `gap` (droplets and the jet's spray above a gap do not count)."""
-    top = np.full(len(edges) - 1, np.nan)
-    k = np.digitize(x, edges) - 1
-    for b in range(len(edges) - 1):
-        ys = np.sort(y[k == b])
-        if ys.size == 0:
-            continue
-        gaps = np.nonzero(np.diff(ys) > gap)[0]
-        top[b] = ys[gaps[0]] if gaps.size else ys[-1]
-    return top
+def first_sustained_overhang(out, probes=4):
+    """(time, jet tip x) where the first overhang that lasts begins: the first of at least
+    `probes` consecutive probes (every -probe_interval) with covered air under the body on the
+    slope (toe to 0.5 m past the still-water shoreline), after the ramp-up ripples (t > 2 s).
 
-
-def break_point(out, x0, t0=2.0, t1=3.6):
-    """Where and when the first wave's crest is highest over the slope, x0 to the shoreline.
-
-    The crest elevation of each 2 d0 column is the highest top of its water column above still
-    water over the snapshots in [t0, t1], smoothed over three columns; the break point is where
-    that envelope peaks, its time the snapshot in which it does. x0 is where the still water is
-    13 cm deep (x = 1.2 m): shoreward of it only the first full wave passes in [t0, t1] (the
-    next crest reaches it after 3.7 s). Unlike the detector's call, which needs a crest several particles thick to
-    fold over enough cells, this envelope is a maximum of a continuous field: it moves little
-    when the flow changes in its last digits.
+    A jet is a tongue of water that persists and runs shoreward; a single covered cell for a
+    probe or two is a particle's jitter at the crest. How many cells the jet covers measures
+    its thickness, two or three particles at 1 cm, which the solve's round-off decides; how
+    long it lasts does not depend on that.
     """
-    edges = np.arange(x0, x_shore + 1e-9, 2 * d0)
-    best = (-np.inf, np.nan, np.nan)
-    env = np.full(len(edges) - 1, -np.inf)
-    when = np.full(len(edges) - 1, np.nan)
-    for t, path in snapshot_times(out):
-        if t < t0 or t > t1:
-            continue
-        s = read_snapshot(path, sort_by_id=False)
-        fl = s["kind"] == 0
-        top = surface_top(s["position"][fl, 0], s["position"][fl, 1], edges, 2 * d0) + 0.5 * d0 - depth
-        better = np.nan_to_num(top, nan=-np.inf) > env
-        env[better], when[better] = top[better], t
-    smooth = np.convolve(env, np.ones(3) / 3, mode="same")
-    smooth[0] = smooth[-1] = -np.inf
-    b = int(np.argmax(smooth))
-    best = (float(smooth[b]), 0.5 * (edges[b] + edges[b + 1]), float(when[b]))
-    return best
+    b = np.genfromtxt(os.path.join(out, "breaker.csv"), delimiter=",", names=True)
+    ok = (b["time"] > 2.0) & (b["covered_air_cells"] >= 1) & (b["jet_tip_x"] > x_toe) \
+        & (b["jet_tip_x"] < x_shore + 0.5)
+    run = 0
+    for k in range(len(ok)):
+        run = run + 1 if ok[k] else 0
+        if run == probes:
+            first = k - probes + 1
+            return float(b["time"][first]), float(b["jet_tip_x"][first])
+    return float("nan"), float("nan")
 
 
 extra = {}
@@ -139,14 +117,15 @@ for name, out in outs.items():
               % (name, cells, t_ov, x_ov))
     extra[name + "_breaker"] = summary[name]["breaker"]
 for name, out in outs.items():
-    eta_b, x_b, t_b = break_point(out, x_toe + (depth - 0.13) / slope)
-    extra[name + "_break_point"] = [eta_b, x_b, t_b]
-    print("%s: break point (highest crest over the slope) x = %.3f m (still water %.3f m deep) at t = %.3f s, "
-          "crest %.4f m above still water" % (name, x_b, depth - slope * (x_b - x_toe), t_b, eta_b))
-eta_b, x_b, t_b = extra["impermeable_break_point"]
-crit.bounded("impermeable slope: break point x", x_b, 1.3, 2.4, "m")
-crit.bounded("impermeable slope: time at the break point", t_b, 2.3, 3.3, "s")
-crit.bounded("impermeable slope: crest at the break point / H0", eta_b / 0.118, 0.5, 1.2)
+    t_s, x_s = first_sustained_overhang(out)
+    extra[name + "_first_sustained_overhang"] = [t_s, x_s]
+    print("%s: first overhang lasting 4 probes (0.04 s) on the slope: t = %.3f s, x = %.3f m (still water %.3f m deep)"
+          % (name, t_s, x_s, depth - slope * (x_s - x_toe)))
+t_s, x_s = extra["impermeable_first_sustained_overhang"]
+crit.require(np.isfinite(t_s), "impermeable slope: the first wave's crest overturns on the slope (an overhang "
+             "lasting 0.04 s between the toe and 0.5 m past the shoreline)")
+crit.bounded("impermeable slope: time of the first lasting overhang", t_s, 2.7, 3.2, "s")
+crit.bounded("impermeable slope: jet tip x at the first lasting overhang", x_s, 1.9, 2.4, "m")
 
 r_imp = imp.get("max_runup", {}).get("elevation", float("nan"))
 r_perm = perm.get("max_runup", {}).get("elevation", float("nan"))
