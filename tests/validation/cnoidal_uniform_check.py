@@ -19,14 +19,17 @@ Criteria, as decided for this check (at d0 <= 5 mm, the ensemble's cnoidal_fine 
 - celerity from the lag between the gauges (each wave's front face at mid-height, paired
   with the wave (x2 - x1) / C earlier at x1) within 5 % of the theory's C;
 - crest fraction (the share of each period with the surface above still water) within 0.10
-  of the theory's, at both gauges.
-At the CI spacing of 1 cm the wave is 5 particles high. There the celerity keeps its 5 %,
-but the height is measured +18 % at x1 and -15 % at x2 (the wave leaves the paddle higher
-than asked and loses a quarter of its height over 0.6 L: docs/validation.md), and the
-gauge, which reads the top particle plus d0/2, puts the crest fraction up to 0.11 above
-the theory's. So at d0 > 5 mm the height is held within 25 % and the crest fraction within
-0.15: bounds that a wave of the wrong height, shape or speed still fails, while the
-resolution study of docs/validation.md shows what the finer spacing gives.
+  of the theory's, at both gauges. Still water is taken as the period's mean level at the
+  gauge, as in the theory (eta averages to zero over a period): the flume's mean level under
+  the waves is not the level at rest (the wavemaker's mass flux piles water up against the
+  damping zone: +2 to +6 mm at x2 against H = 50 mm), and the gauge reads the top particle
+  plus d0/2 (a bias of a few mm at 1 cm). Measured from the level at rest, the fraction of
+  the far gauge's single wave was 0.49 in one member and 0.59 in another.
+At the CI spacing of 1 cm the wave is 5 particles high. There the celerity and the crest
+fraction keep their bounds, but the height was measured +18 % at x1 and -15 % at x2 in one
+member and +8 % and -2 % in another (the wave leaves the paddle higher than asked and loses
+up to a quarter of its height over 0.6 L: docs/validation.md). So at d0 > 5 mm the height
+is held within 25 %: a bound that a wave of the wrong height still fails.
 """
 import json
 import os
@@ -94,7 +97,7 @@ def main():
                                "-probe_interval", 0.005], "cnoidal_uniform")
     crit = run_case.Criteria(args)
     fine = d0 <= 0.005 + 1e-12
-    height_tol, fraction_tol = (0.10, 0.10) if fine else (0.25, 0.15)
+    height_tol, fraction_tol = (0.10, 0.10) if fine else (0.25, 0.10)
     summary = json.load(open(os.path.join(out, "summary.json")))
     H = summary["wave"]["height_local"]
     frac_th = crest_fraction_theory(th, H)
@@ -114,7 +117,7 @@ def main():
         if not ws:
             continue
         heights = [e.max() - e.min() for _, e in ws]
-        above = [float(np.mean(e > 0.0)) for _, e in ws]
+        above = [float(np.mean(e > e.mean())) for _, e in ws]
         for j, ((ts, e), hh, a) in enumerate(zip(ws, heights, above)):
             print("  gauge %d wave %d (t = %.2f-%.2f s): H = %.4f m, crest %.4f m, trough %.4f m, crest fraction %.3f"
                   % (k + 1, j + 1, ts[0], ts[-1], hh, e.max(), e.min(), a))

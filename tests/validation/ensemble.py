@@ -131,6 +131,8 @@ def main():
     ap.add_argument("--checks", default=",".join(CHECKS), help="comma-separated, of: " + ", ".join(CHECKS))
     ap.add_argument("--members", default=",".join(MEMBERS), help="comma-separated, of: " + ", ".join(MEMBERS))
     ap.add_argument("--table", default="", help="write the markdown table here too")
+    ap.add_argument("--update", default="", help="replace the table between <!-- ensemble:begin --> and "
+                    "<!-- ensemble:end --> in this file (docs/validation.md)")
     ap.add_argument("--rerun", action="store_true", help="run members whose results exist again")
     ap.add_argument("--analyse-only", action="store_true",
                     help="re-evaluate every member's criteria from the output in --workdir, without running")
@@ -162,6 +164,11 @@ def main():
     print(text)
     if args.table:
         open(args.table, "w").write(text + "\n")
+    if args.update:
+        doc = open(args.update).read()
+        begin, end = "<!-- ensemble:begin -->", "<!-- ensemble:end -->"
+        i, j = doc.index(begin) + len(begin), doc.index(end)
+        open(args.update, "w").write(doc[:i] + "\n" + text + "\n" + doc[j:])
     return 1 if failed else 0
 
 

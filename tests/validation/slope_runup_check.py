@@ -11,15 +11,15 @@ docs/validation.md, "Ensembles", gives their spread):
 - both runs complete (no particle lost through the bed, no blow-up: the run itself stops
   with an error on either);
 - where and when the first wave's crest overturns on the impermeable slope: the first
-  overhang that lasts, i.e. the first of 4 consecutive probes (0.04 s) at which the breaker
-  detector sees covered air under the body on the slope (toe to 0.5 m past the still-water
-  shoreline, after the ramp-up ripples: t > 2 s). Its time within 2.7-3.2 s and the jet tip
+  overhang that lasts, i.e. the first episode of at least 4 probes, less than 0.08 s apart,
+  at which the breaker detector sees covered air under the body on the slope (toe to 0.5 m
+  past the still-water shoreline, after the ramp-up ripples: t > 2 s). Its time within 2.7-3.2 s and the jet tip
   within x = 1.9-2.4 m: the paper-spacing run's jet emission, 2.95 s at x = 2.125 m
   (docs/validation.md), +-0.25 s and +-0.25 m. The detector's own jet (at least
   -breaker_min_cells covered cells) is printed but not asserted: at this spacing the crest
   is two or three particles thick, and whether it covers three cells changes with the
-  solve's round-off (with input/solver/l1_smoother.yaml it covers no more than two); how
-  long an overhang lasts does not. The touchdown is shown at the paper's spacing;
+  solve's round-off (with input/solver/l1_smoother.yaml it covers no more than two); that an
+  overhang lasts does not. The touchdown is shown at the paper's spacing;
 - the maximum runup over the run on the permeable slope is smaller than on the impermeable
   slope (the paper's main observation): their ratio below 1;
 - the impermeable maximum runup against Hunt's formula R = xi0 H0 (xi0 = 0.55 here,
@@ -86,25 +86,30 @@ def first_overhang(out, min_cells):
     return float(b["time"][k]), float(b["jet_tip_x"][k])
 
 
-def first_sustained_overhang(out, probes=4):
-    """(time, jet tip x) where the first overhang that lasts begins: the first of at least
-    `probes` consecutive probes (every -probe_interval) with covered air under the body on the
-    slope (toe to 0.5 m past the still-water shoreline), after the ramp-up ripples (t > 2 s).
+def first_sustained_overhang(out, probes=4, max_gap=0.08):
+    """(time, jet tip x) where the first lasting overhang begins on the slope.
 
-    A jet is a tongue of water that persists and runs shoreward; a single covered cell for a
-    probe or two is a particle's jitter at the crest. How many cells the jet covers measures
-    its thickness, two or three particles at 1 cm, which the solve's round-off decides; how
-    long it lasts does not depend on that.
+    Probes after the ramp-up ripples (t > 2 s) with covered air under the body between the toe
+    and 0.5 m past the still-water shoreline are grouped into episodes: consecutive such probes
+    less than `max_gap` apart. The first episode of at least `probes` probes is the first
+    lasting overhang; its first probe gives the time and the jet tip.
+
+    A jet is a tongue of water that persists and runs shoreward, though at 1 cm its covered
+    air flickers from probe to probe (one or two cells, on and off); a covered cell for a probe
+    or three is a particle's jitter at a crest. How many cells the jet covers measures its
+    thickness, two or three particles at 1 cm, which the solve's round-off decides; that an
+    episode lasts does not.
     """
     b = np.genfromtxt(os.path.join(out, "breaker.csv"), delimiter=",", names=True)
     ok = (b["time"] > 2.0) & (b["covered_air_cells"] >= 1) & (b["jet_tip_x"] > x_toe) \
         & (b["jet_tip_x"] < x_shore + 0.5)
-    run = 0
-    for k in range(len(ok)):
-        run = run + 1 if ok[k] else 0
-        if run == probes:
-            first = k - probes + 1
-            return float(b["time"][first]), float(b["jet_tip_x"][first])
+    times, tips = b["time"][ok], b["jet_tip_x"][ok]
+    start = 0
+    for k in range(1, len(times) + 1):
+        if k == len(times) or times[k] - times[k - 1] > max_gap:
+            if k - start >= probes:
+                return float(times[start]), float(tips[start])
+            start = k
     return float("nan"), float("nan")
 
 
@@ -119,11 +124,12 @@ for name, out in outs.items():
 for name, out in outs.items():
     t_s, x_s = first_sustained_overhang(out)
     extra[name + "_first_sustained_overhang"] = [t_s, x_s]
-    print("%s: first overhang lasting 4 probes (0.04 s) on the slope: t = %.3f s, x = %.3f m (still water %.3f m deep)"
+    print("%s: first lasting overhang (4 probes with covered air, gaps under 0.08 s) on the slope: t = %.3f s, "
+          "x = %.3f m (still water %.3f m deep)"
           % (name, t_s, x_s, depth - slope * (x_s - x_toe)))
 t_s, x_s = extra["impermeable_first_sustained_overhang"]
-crit.require(np.isfinite(t_s), "impermeable slope: the first wave's crest overturns on the slope (an overhang "
-             "lasting 0.04 s between the toe and 0.5 m past the shoreline)")
+crit.require(np.isfinite(t_s), "impermeable slope: the first wave's crest overturns on the slope (a lasting "
+             "overhang between the toe and 0.5 m past the shoreline)")
 crit.bounded("impermeable slope: time of the first lasting overhang", t_s, 2.7, 3.2, "s")
 crit.bounded("impermeable slope: jet tip x at the first lasting overhang", x_s, 1.9, 2.4, "m")
 
