@@ -42,3 +42,8 @@ function(mpsflume_solver_preset preset down up)
 endfunction()
 mpsflume_solver_preset(l1_smoother 13 14)
 mpsflume_solver_preset(fast 3 4)
+
+# The longest tests start first (ctest -j 2 on a fresh clone has no timing history), so that
+# the suite's wall time is not one long test started last.
+set_tests_properties(cnoidal_wave_matches_theory_at_uniform_depth PROPERTIES COST 600)
+set_tests_properties(slope_runup_is_smaller_on_the_permeable_slope PROPERTIES COST 500)
