@@ -33,8 +33,8 @@ CHECKS = {
     "hydrostatic": ("hydrostatic_check.py", 1, []),
     "dam_break": ("dam_break_check.py", 2, []),
     "dam_break_fine": ("dam_break_check.py", 2, ["--d0", "0.00125"]),
-    "cnoidal": ("cnoidal_uniform_check.py", 1, []),
-    "cnoidal_fine": ("cnoidal_uniform_check.py", 1, ["--d0", "0.005"]),
+    "cnoidal": ("cnoidal_uniform_check.py", 2, []),
+    "cnoidal_fine": ("cnoidal_uniform_check.py", 2, ["--d0", "0.005"]),
     "slope": ("slope_runup_check.py", 1, []),
 }
 EPS = "1e-9"
