@@ -16,8 +16,9 @@ one-period ramp (x / C + 1.5 T) to the end of the run, in whole periods.
 Criteria, as decided for this check (at d0 <= 5 mm, the ensemble's cnoidal_fine member):
 - wave height (crest to trough of each wave, averaged over the window) within 10 % of the
   H the wavemaker was asked for, at both gauges;
-- celerity from the lag between the gauges (each wave's front face at mid-height, paired
-  with the wave (x2 - x1) / C earlier at x1) within 5 % of the theory's C;
+- celerity from the lag between the gauges (the shift of the near gauge's record that best
+  correlates with the far gauge's whole waves, function record_lag) within 5 % of the
+  theory's C;
 - crest fraction (the share of each period with the surface above still water) within 0.10
   of the theory's, at both gauges. Still water is taken as the period's mean level at the
   gauge, as in the theory (eta averages to zero over a period): the flume's mean level under
@@ -75,6 +76,32 @@ def front_face_mid(ts, e):
     return None
 
 
+def record_lag(t, eta1, eta2, start, expected, period):
+    """The delay of the far record behind the near one: the shift of eta1 that best correlates
+    with eta2 over eta2's whole periods from `start`, searched within half a period of
+    `expected` (the gauges are 0.6 L apart, so one maximum lies there).
+
+    Every sample of the wave's shape takes part, where a front face's crossing is one sample
+    per wave: at 1 cm the crossing's lag moved the celerity by -6.6 % to +1 % between members
+    that differ at round-off level, the correlation's by -1.4 % to +3.0 %.
+    """
+    ok = np.isfinite(eta1) & np.isfinite(eta2)
+    t, eta1, eta2 = t[ok], eta1[ok], eta2[ok]
+    n = int((t[-1] - start) / period + 1e-9) if t.size else 0
+    if n < 1:
+        return float("nan"), float("nan")
+    w = (t >= start) & (t < start + n * period)
+    a = eta2[w] - eta2[w].mean()
+    best = (float("nan"), -2.0)
+    for tau in np.arange(expected - 0.5 * period, expected + 0.5 * period, 0.0005):
+        b = np.interp(t[w] - tau, t, eta1)
+        b = b - b.mean()
+        r = float(np.dot(a, b) / np.sqrt(np.dot(a, a) * np.dot(b, b)))
+        if r > best[1]:
+            best = (float(tau), r)
+    return best
+
+
 def main():
     args = run_case.parse_args(__doc__)
     d0 = args.d0 if args.d0 else 0.01
@@ -126,15 +153,15 @@ def main():
         crit.bounded("gauge %d (x = %.2f m): crest fraction - theory %.3f" % (k + 1, x, frac_th),
                      np.mean(above) - frac_th, -fraction_tol, fraction_tol)
         faces[x] = [f for f in (front_face_mid(ts, e) for ts, e in ws) if f is not None]
-    lags = []
-    for tb in faces.get(x2, []):
-        near = [ta for ta in faces.get(X1, []) if abs(tb - (x2 - X1) / C - ta) < 0.5 * T_WAVE]
-        if near:
-            lags.append(tb - near[0])
-    crit.require(len(lags) >= 1, "front faces paired between the gauges: %d" % len(lags))
-    c_measured = (x2 - X1) / float(np.mean(lags)) if lags else float("nan")
+    lag, corr = record_lag(t, records[X1], records[x2], x2 / C + 1.5 * T_WAVE, (x2 - X1) / C, T_WAVE)
+    crit.require(np.isfinite(lag), "the far gauge's window holds a whole wave to correlate")
+    c_measured = (x2 - X1) / lag if np.isfinite(lag) else float("nan")
+    faces_lag = [tb - ta for tb in faces.get(x2, []) for ta in faces.get(X1, [])
+                 if abs(tb - (x2 - X1) / C - ta) < 0.5 * T_WAVE]
+    print("lag between the gauges: %.4f s (correlation %.3f); the front faces' mid-height crossings alone give "
+          "%s" % (lag, corr, ", ".join("%.4f s" % v for v in faces_lag) or "none"))
     crit.bounded("celerity from the lag / theory C = %.4f m/s" % C, c_measured / C, 0.95, 1.05)
-    crit.finish({"d0": d0, "celerity": c_measured, "lags": lags, "x2": x2})
+    crit.finish({"d0": d0, "celerity": c_measured, "lag": lag, "correlation": corr, "face_lags": faces_lag, "x2": x2})
 
 
 if __name__ == "__main__":
