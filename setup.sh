@@ -3,7 +3,7 @@
 # environment .venv (Debian's h5py, numpy, scipy and matplotlib, nothing downloaded) for the
 # scripts under jobs/, and run the default case: the permeable 1/10 slope and, beside it for
 # the comparison the paper makes, the impermeable one, both at a coarse spacing (d0 = 1 cm)
-# to t = 3.6 s, so that the first wave has broken; then report both breakers and draw them.
+# to t = 3.8 s, so that the first wave has broken and run up; then report both breakers and draw them.
 set -euo pipefail
 cd "$(dirname "$0")"
 SUDO=""
@@ -19,8 +19,9 @@ if [ ! -x .venv/bin/python ]; then /usr/bin/python3 -m venv --system-site-packag
 .venv/bin/python -c "import h5py, numpy, scipy, matplotlib" ||
   { echo "setup.sh: .venv cannot import h5py, numpy, scipy and matplotlib" >&2; exit 1; }
 if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
-# Each run holds about 6000 particles for 3600 steps: together about 5 minutes on 2 cores.
-# t = 3.6 s takes the first wave past its breaking (about 3.1 s) to its maximum runup; the
+# Each run holds about 6000 particles for 3800 steps: together about 6 minutes on 2 cores.
+# t = 3.8 s takes the first wave past its breaking (about 3.1 s) and its maximum runup (the
+# impermeable one peaks at 3.66-3.75 s: at 3.6 s it was still rising, 3.2 cm of 4.9); the
 # 0.02 s outputs put a snapshot within 0.01 s of the breaker.
 NP=$(( $(nproc) / 2 )); [ $NP -ge 1 ] || NP=1
 # Each mpirun would bind its ranks to cores counted from core 0: both runs on the same cores.
@@ -28,12 +29,12 @@ export OMPI_MCA_hwloc_base_binding_policy=none
 mkdir -p output
 declare -A PIDS
 for c in slope_permeable slope_impermeable; do
-  mpirun -n "$NP" build/mpsflume -options_file_yaml "input/$c.yaml" -d0 0.01 -end_time 3.6 -output_interval 0.02 \
+  mpirun -n "$NP" build/mpsflume -options_file_yaml "input/$c.yaml" -d0 0.01 -end_time 3.8 -output_interval 0.02 \
     -output_dir "output/$c" -output_overwrite > "output/$c.log" 2>&1 &
   PIDS[$c]=$!
 done
-echo "Running input/slope_permeable.yaml and input/slope_impermeable.yaml at d0 = 1 cm to t = 3.6 s," \
-  "$NP rank(s) each (about 5 minutes on 2 cores); logs in output/slope_permeable.log and output/slope_impermeable.log"
+echo "Running input/slope_permeable.yaml and input/slope_impermeable.yaml at d0 = 1 cm to t = 3.8 s," \
+  "$NP rank(s) each (about 6 minutes on 2 cores); logs in output/slope_permeable.log and output/slope_impermeable.log"
 FAILED=""
 for c in slope_permeable slope_impermeable; do
   if ! wait "${PIDS[$c]}"; then FAILED="$FAILED $c"; fi
