@@ -63,19 +63,6 @@ def waves(t, eta, start, period, t_end):
     return out
 
 
-def front_face_mid(ts, e):
-    """Time at which the front face (trough before the crest up to the crest) passes mid-height."""
-    ic = int(np.argmax(e))
-    if ic == 0:
-        return None
-    it = int(np.argmin(e[:ic]))
-    mid = 0.5 * (e[ic] + e[it])
-    for j in range(ic, it, -1):
-        if e[j - 1] < mid <= e[j]:
-            return ts[j - 1] + (mid - e[j - 1]) / (e[j] - e[j - 1]) * (ts[j] - ts[j - 1])
-    return None
-
-
 def record_lag(t, eta1, eta2, start, expected, period):
     """The delay of the far record behind the near one: the shift of eta1 that best correlates
     with eta2 over eta2's whole periods from `start`, searched within half a period of
@@ -135,7 +122,6 @@ def main():
     g = np.genfromtxt(os.path.join(out, "gauges.csv"), delimiter=",", names=True)
     t = g["time"]
     records = {X1: g[g.dtype.names[1]], x2: g[g.dtype.names[2]]}
-    faces = {}
     for k, (x, eta) in enumerate(records.items()):
         ws = waves(t, eta, x / C + 1.5 * T_WAVE, T_WAVE, t_end)
         need = 2 if k == 0 else 1
@@ -152,16 +138,12 @@ def main():
                      1 - height_tol, 1 + height_tol)
         crit.bounded("gauge %d (x = %.2f m): crest fraction - theory %.3f" % (k + 1, x, frac_th),
                      np.mean(above) - frac_th, -fraction_tol, fraction_tol)
-        faces[x] = [f for f in (front_face_mid(ts, e) for ts, e in ws) if f is not None]
     lag, corr = record_lag(t, records[X1], records[x2], x2 / C + 1.5 * T_WAVE, (x2 - X1) / C, T_WAVE)
     crit.require(np.isfinite(lag), "the far gauge's window holds a whole wave to correlate")
     c_measured = (x2 - X1) / lag if np.isfinite(lag) else float("nan")
-    faces_lag = [tb - ta for tb in faces.get(x2, []) for ta in faces.get(X1, [])
-                 if abs(tb - (x2 - X1) / C - ta) < 0.5 * T_WAVE]
-    print("lag between the gauges: %.4f s (correlation %.3f); the front faces' mid-height crossings alone give "
-          "%s" % (lag, corr, ", ".join("%.4f s" % v for v in faces_lag) or "none"))
+    print("lag between the gauges: %.4f s (correlation %.3f)" % (lag, corr))
     crit.bounded("celerity from the lag / theory C = %.4f m/s" % C, c_measured / C, 0.95, 1.05)
-    crit.finish({"d0": d0, "celerity": c_measured, "lag": lag, "correlation": corr, "face_lags": faces_lag, "x2": x2})
+    crit.finish({"d0": d0, "celerity": c_measured, "lag": lag, "correlation": corr, "x2": x2})
 
 
 if __name__ == "__main__":

@@ -72,18 +72,20 @@ x_shore = x_toe + depth / slope
 for name, s in summary.items():
     print("%s: breaker record %s; wall reflections %d" % (name, json.dumps(s["breaker"]), s["wall_reflections"]))
 
-# The first overhang of the first breaking wave: the first probe after the ramp-up ripples
-# (t > 2 s) with covered air under the body on the slope (toe to 0.5 m past the still-water
-# shoreline).
-def first_overhang(out, min_cells):
-    """(time, tip x) of the first probe with at least min_cells covered-air cells on the slope."""
+def covered_air_on_slope(out):
+    """The probes after the ramp-up ripples (t > 2 s) with covered air under the body between
+    the toe and 0.5 m past the still-water shoreline: (times, covered cells, jet tip x)."""
     b = np.genfromtxt(os.path.join(out, "breaker.csv"), delimiter=",", names=True)
-    sel = (b["time"] > 2.0) & (b["covered_air_cells"] >= min_cells) & (b["jet_tip_x"] > x_toe) \
+    ok = (b["time"] > 2.0) & (b["covered_air_cells"] >= 1) & (b["jet_tip_x"] > x_toe) \
         & (b["jet_tip_x"] < x_shore + 0.5)
-    if not np.any(sel):
-        return float("nan"), float("nan")
-    k = int(np.argmax(sel))
-    return float(b["time"][k]), float(b["jet_tip_x"][k])
+    return b["time"][ok], b["covered_air_cells"][ok], b["jet_tip_x"][ok]
+
+
+def first_overhang(out, min_cells):
+    """(time, tip x) of the first such probe with at least min_cells covered-air cells."""
+    times, cells, tips = covered_air_on_slope(out)
+    k = np.nonzero(cells >= min_cells)[0]
+    return (float(times[k[0]]), float(tips[k[0]])) if k.size else (float("nan"), float("nan"))
 
 
 def first_sustained_overhang(out, probes=4, max_gap=0.08):
@@ -100,10 +102,7 @@ def first_sustained_overhang(out, probes=4, max_gap=0.08):
     thickness, two or three particles at 1 cm, which the solve's round-off decides; that an
     episode lasts does not.
     """
-    b = np.genfromtxt(os.path.join(out, "breaker.csv"), delimiter=",", names=True)
-    ok = (b["time"] > 2.0) & (b["covered_air_cells"] >= 1) & (b["jet_tip_x"] > x_toe) \
-        & (b["jet_tip_x"] < x_shore + 0.5)
-    times, tips = b["time"][ok], b["jet_tip_x"][ok]
+    times, _, tips = covered_air_on_slope(out)
     start = 0
     for k in range(1, len(times) + 1):
         if k == len(times) or times[k] - times[k - 1] > max_gap:
