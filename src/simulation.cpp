@@ -780,11 +780,21 @@ PetscErrorCode Simulation::write_output() {
 
 PetscErrorCode Simulation::write_step_log() {
   PetscFunctionBeginUser;
-  std::int64_t n_local = static_cast<std::int64_t>(p_.n_owned), n_global = 0;
-  PetscCallMPI(MPI_Reduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, 0, comm_));
+  // Energies per metre width of the fluid (each particle carries rho d0^2 per metre); the
+  // potential energy is measured from y = 0 (the tank floor, the flume's flat bed). Both are
+  // sums over owned particles, so they differ between rank counts only in summation order.
+  const double mass = mps_.density * mps_.d0 * mps_.d0;
+  double local[3] = {static_cast<double>(p_.n_owned), 0.0, 0.0}, global[3] = {0.0, 0.0, 0.0};
+  for (std::size_t i = 0; i < p_.n_owned; ++i) {
+    if (!is_fluid(p_.kind[i])) continue;
+    local[1] += 0.5 * mass * (p_.u[i] * p_.u[i] + p_.v[i] * p_.v[i]);
+    local[2] += mass * mps_.gravity * p_.y[i];
+  }
+  PetscCallMPI(MPI_Reduce(local, global, 3, MPI_DOUBLE, MPI_SUM, 0, comm_));
   if (rank_ == 0 && step_log_) {
-    fprintf(step_log_, "%" PetscInt_FMT ",%.9g,%.6g,%" PetscInt_FMT ",%.6g,%lld,%.4f\n", step_, t_, dt_,
-            stats_.last_ppe_iterations, stats_.max_speed, (long long)n_global, MPI_Wtime() - stats_.wall_start);
+    fprintf(step_log_, "%" PetscInt_FMT ",%.9g,%.6g,%" PetscInt_FMT ",%.6g,%lld,%.4f,%.9g,%.9g\n", step_, t_, dt_,
+            stats_.last_ppe_iterations, stats_.max_speed, (long long)std::llround(global[0]),
+            MPI_Wtime() - stats_.wall_start, global[1], global[2]);
     if (step_ % 100 == 0) fflush(step_log_);
   }
   PetscFunctionReturn(0);

@@ -63,7 +63,7 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
   const fs::path dir(out_.output_dir);
   const RunState &r = restart_state_;
   PetscCall(open_series(dir / "step_log.csv", continue_series ? r.step_log_bytes : -1,
-                        "step,time,dt,ppe_iterations,max_velocity,particles,wall_time\n", &step_log_));
+                        "step,time,dt,ppe_iterations,max_velocity,particles,wall_time,kinetic_energy,potential_energy\n", &step_log_));
   if (case_type_ == "flume") {
     PetscCall(open_series(dir / "runup.csv", continue_series ? r.runup_bytes : -1,
                           "time,shoreline_x,shoreline_y,runup\n", &runup_csv_));

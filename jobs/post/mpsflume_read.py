@@ -81,7 +81,7 @@ def read_csv(path):
 
 
 def read_step_log(output_dir):
-    """step_log.csv: step, time, dt, ppe_iterations, max_velocity, particles, wall_time."""
+    """step_log.csv: step, time, dt, ppe_iterations, max_velocity, particles, wall_time, kinetic_energy, potential_energy."""
     return read_csv(os.path.join(output_dir, "step_log.csv"))
 
 

@@ -131,7 +131,8 @@ def compare_exact(a, b, what):
 
 def series_without_wall(out):
     with open(os.path.join(out, "step_log.csv")) as f:
-        return [",".join(line.split(",")[:6]) for line in f]
+        # Column 6 is the cumulative wall time; the energies after it must match too.
+        return [",".join(c for k, c in enumerate(line.rstrip("\n").split(",")) if k != 6) for line in f]
 
 
 def compare_records(ref, out):

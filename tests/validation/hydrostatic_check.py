@@ -13,7 +13,8 @@ Courant limit being 5 ms at the jitter's speeds), 250 steps.
 
 A pressure probe at mid-depth in the middle of the tank, (0.15, 0.15) m, sampled every step
 (pressure_probes.csv), must read rho g (h - y) = 1471.5 Pa on time average over the same
-window. The point is a corner of four lattice cells, a centre of symmetry of the particles
+window. The energies in step_log.csv: the start's potential energy against its exact lattice
+sum, and no energy gained at rest beyond the scheme's measured jitter (bounds below). The point is a corner of four lattice cells, a centre of symmetry of the particles
 around it, where the probe's Shepard average of a linear field is exact (unit test
 PressureProbes.shepard_average_of_linear_field_is_exact_at_a_lattice_node), so its bias is
 the scheme's, not the probe's. The bound, 10 %, is the L2 bound of the particles' own
@@ -87,4 +88,20 @@ crit.require(len(p_probe) >= 200 and np.all(np.isfinite(p_probe)),
 p_probe_mean = float(np.mean(p_probe)) if len(p_probe) else float("nan")
 crit.bounded("time-averaged mid-depth probe pressure / rho g (h - y) = %.1f Pa" % (rho * g * h / 2),
              p_probe_mean / (rho * g * h / 2), 0.90, 1.10)
+# Energies per metre width from step_log.csv. The start lattice holds rows at (j + 1/2) d0, so
+# its potential energy sums exactly to rho g W h^2 / 2; after the first step the particles have
+# moved by at most g dt^2 (4e-5 m), 1e-4 of h, so the first row is held to 0.1 %: a wrong
+# mass per particle (d0 instead of d0^2), a missing row or the energy of the wall rows fails.
+# Water at rest cannot gain energy. The paper's scheme's jitter lifts the column (its mean
+# level rises by about a millimetre: potential energy +1.7 % at 2.25 s here) and keeps it
+# moving (kinetic 0.3 % of the potential); the bound, 5 %, is over twice that and fails a
+# column that falls or swells by a few percent of its depth.
+log = np.genfromtxt(os.path.join(out, "step_log.csv"), delimiter=",", names=True)
+pe_exact = rho * g * width * h * h / 2
+crit.bounded("potential energy after the first step / rho g W h^2 / 2 = %.2f J/m" % pe_exact,
+             float(log["potential_energy"][0]) / pe_exact, 0.999, 1.001)
+late_log = log["time"] >= t_settle - 1e-9
+e_late = float(np.max(log["kinetic_energy"][late_log] + log["potential_energy"][late_log]))
+crit.bounded("largest gain of total fluid energy after settling / the start's potential energy",
+             e_late / pe_exact - 1.0, None, 0.05)
 crit.finish({"bottom_pressure": p_bottom, "l2": l2, "u99": u99_late, "rms": rms_late, "probe_mid_depth": p_probe_mean})
