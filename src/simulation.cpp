@@ -105,7 +105,7 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
   ppe_source_needs_ = ppe_source_needs(mps_.ppe_source);
   surface_thresholds_ = {mps_.beta * c_.n0_density, mps_.free_surface_beta_min * c_.n0_density,
                          mps_.free_surface_asymmetry * flat_surface_asymmetry(mps_.re_density)};
-  PetscCall(ppe_.create(comm));
+  PetscCall(ppe_.create(comm, mps_.re_laplacian));
 
   PetscFunctionReturn(0);
 }

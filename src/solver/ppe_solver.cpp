@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "mps/kernels.hpp"
+
 namespace mpsflume {
 
 PpeSolver::~PpeSolver() {
@@ -9,6 +11,8 @@ PpeSolver::~PpeSolver() {
   if (x_) (void)VecDestroy(&x_);
   if (b_) (void)VecDestroy(&b_);
   if (A_) (void)MatDestroy(&A_);
+  if (P_) (void)MatDestroy(&P_);
+  if (bP_) (void)VecDestroy(&bP_);
   if (ksp_) (void)KSPDestroy(&ksp_);
 }
 
@@ -51,7 +55,7 @@ PetscErrorCode insert_fast_preset() {
 }
 }  // namespace
 
-PetscErrorCode PpeSolver::create(MPI_Comm comm) {
+PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
   PetscFunctionBeginUser;
   comm_ = comm;
   const char *storages[] = {"auto", "aij", "hypre"};
@@ -78,7 +82,16 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm) {
                               "threshold 0.5, hybrid Gauss-Seidel down/up, CG on the true residual) or petsc "
                               "(PETSc's own BoomerAMG defaults, CG on the preconditioned residual)",
                               nullptr, presets, 2, presets[0], &preset_choice, nullptr));
+  PetscCall(PetscOptionsReal("-ppe_pc_radius",
+                             "Build the preconditioner on the Laplacian of this smaller radius (same particles, same "
+                             "rows) while CG solves the system at re_laplacian; 0 builds it on the system itself "
+                             "[units of d0], 0 or 1.5 <= ppe_pc_radius < re_laplacian",
+                             nullptr, pc_radius_, &pc_radius_, nullptr));
   PetscOptionsEnd();
+  PetscCheck(pc_radius_ == 0.0 || (pc_radius_ >= 1.5 && pc_radius_ < re_laplacian), comm, PETSC_ERR_ARG_OUTOFRANGE,
+             "Option -ppe_pc_radius = %g is out of range: allowed 0 (off) or 1.5 <= ppe_pc_radius < re_laplacian "
+             "(%g here)",
+             (double)pc_radius_, re_laplacian);
   if (preset_choice == 0) PetscCall(insert_fast_preset());
   PetscCheck(reuse_steps_ >= 1 && reuse_steps_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "Option -ppe_pc_reuse_steps = %d is out of range: allowed 1 <= ppe_pc_reuse_steps <= 1000",
@@ -130,6 +143,18 @@ PetscErrorCode PpeSolver::assemble(const Particles &p, const NeighborList &list,
   }
   last_row_signature_ = signature;
   PetscCall(assemble_ppe(comm_, p, list, c, rows_, k, &A_, &b_, &buffers_, storage_));
+  if (pc_radius_ > 0.0 && rebuild_) {
+    // The same rows with the shorter radius's weights and its own lattice constants, so that
+    // its spectrum follows the system's; only its matrix is used (its right-hand side is not).
+    MpsConstants short_c = c;
+    const LatticeConstants lat = lattice_constants(pc_radius_, c.d0);
+    short_c.re_laplacian = pc_radius_ * c.d0;
+    short_c.n0_laplacian = lat.n0;
+    short_c.lambda = lat.lambda;
+    short_c.hl_n0 = lat.hl_n0;
+    short_c.hl_r2 = lat.hl_r2;
+    PetscCall(assemble_ppe(comm_, p, list, short_c, rows_, k, &P_, &bP_, &pc_buffers_, storage_));
+  }
   PetscFunctionReturn(0);
 }
 
@@ -139,7 +164,7 @@ PetscErrorCode PpeSolver::solve(Particles &p, PetscInt step, PpeSolveStats &stat
   if (!x_) PetscCall(VecDuplicate(b_, &x_));
   const bool rebuild = rebuild_;
   PetscCall(KSPSetReusePreconditioner(ksp_, rebuild ? PETSC_FALSE : PETSC_TRUE));
-  PetscCall(KSPSetOperators(ksp_, A_, A_));
+  PetscCall(KSPSetOperators(ksp_, A_, P_ ? P_ : A_));
   if (rebuild) ++setups_;
 
   // The previous pressure is the initial guess: it is close, which saves iterations.

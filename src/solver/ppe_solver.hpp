@@ -26,7 +26,8 @@ class PpeSolver {
 
   // Collective. Creates the KSP and reads its options now, so that a misspelled solver
   // key is caught by the unknown-key check before the first step.
-  PetscErrorCode create(MPI_Comm comm);
+  // re_laplacian (units of d0) bounds -ppe_pc_radius.
+  PetscErrorCode create(MPI_Comm comm, double re_laplacian);
   // Collective. Assembles the system for the current state at `step` and decides
   // whether the next solve rebuilds the preconditioner (see reuse_steps()).
   PetscErrorCode assemble(const Particles &p, const NeighborList &list, const MpsConstants &c,
@@ -78,6 +79,12 @@ class PpeSolver {
   PetscInt reference_iterations_ = 0;
   RowNumbering rows_;
   PpeAssemblyBuffers buffers_;
+  // -ppe_pc_radius > 0: the preconditioner's own matrix (and the unused right-hand side
+  // its assembly fills), rebuilt only when the preconditioner is.
+  double pc_radius_ = 0.0;
+  Mat P_ = nullptr;
+  Vec bP_ = nullptr;
+  PpeAssemblyBuffers pc_buffers_;
   PpeMatrixStorage storage_ = PpeMatrixStorage::kAij;
 };
 

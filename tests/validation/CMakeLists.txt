@@ -13,6 +13,7 @@ endfunction()
 mpsflume_validation(hydrostatic_pressure_matches_rho_g_depth hydrostatic_check.py 1 600)
 mpsflume_validation(dam_break_front_matches_martin_moyce dam_break_check.py 2 900)
 mpsflume_validation(bad_input_stops_before_any_work bad_input_check.py 1 120)
+mpsflume_validation(ppe_pc_radius_changes_the_preconditioner_only pc_radius_check.py 2 300)
 mpsflume_validation(cnoidal_wave_matches_theory_at_uniform_depth cnoidal_uniform_check.py 2 1500)
 # The two slopes run side by side on one rank each: two processors.
 mpsflume_validation(slope_runup_is_smaller_on_the_permeable_slope slope_runup_check.py 1 1800)

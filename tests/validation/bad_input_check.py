@@ -41,6 +41,8 @@ bad = [
     (["-re_laplacian", "0.5"], "-re_laplacian = 0.5 is out of range"),
     (["-sort_interval", "-3"], "-sort_interval = -3. is out of range"),
     (["-ppe_pc_rebuild_growth", "0.5"], "-ppe_pc_rebuild_growth = 0.5 is out of range"),
+    (["-ppe_pc_radius", "1.0"], "-ppe_pc_radius = 1. is out of range"),
+    (["-ppe_pc_radius", "4.1"], "-ppe_pc_radius = 4.1 is out of range"),
     (["-ppe_mat_type", "hypre", "-pc_type", "jacobi"], "-ppe_mat_type hypre needs -pc_type hypre"),
     (["-ppe_preset", "quick"], "Unknown option quick for -ppe_preset. Available options: fast petsc"),
     (["-checkpoint_interval", "-1"], "-checkpoint_interval = -1. is out of range"),
