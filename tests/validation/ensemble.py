@@ -14,6 +14,7 @@ the allowed band, and the spread (largest minus smallest value).
 
     python3 tests/validation/ensemble.py --exe build/mpsflume --workdir ens --table ens.md
     python3 tests/validation/ensemble.py ... --checks dam_break --members base,seed1,ranks
+    python3 tests/validation/ensemble.py ... --checks dam_break --opts "-courant 0.4"   # around another setting
 
 A member whose results are already in --workdir is not run again (--rerun to force);
 --analyse-only re-evaluates the criteria of every member from the output it left.
@@ -66,7 +67,7 @@ def run_member(args, check, member):
     if os.path.exists(results):
         os.remove(results)
     cmd = [sys.executable, os.path.join(HERE, script), "--exe", args.exe, "--mpiexec", args.mpiexec,
-           "--np", str(nprocs), "--workdir", wd, "--results", results, "--opts", " ".join(opts)] + extra + (["--analyse-only"] if args.analyse_only else [])
+           "--np", str(nprocs), "--workdir", wd, "--results", results, "--opts", " ".join(list(opts) + args.opts.split())] + extra + (["--analyse-only"] if args.analyse_only else [])
     log = os.path.join(args.workdir, check, member + ".log")
     t0 = time.time()
     with open(log, "w") as f:
@@ -129,6 +130,8 @@ def main():
     ap.add_argument("--exe", required=True)
     ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--workdir", required=True)
+    ap.add_argument("--opts", default="", help="options added to every member (an ensemble around another "
+                    "setting, e.g. \"-courant 0.4\"), space separated")
     ap.add_argument("--checks", default=",".join(CHECKS), help="comma-separated, of: " + ", ".join(CHECKS))
     ap.add_argument("--members", default=",".join(MEMBERS), help="comma-separated, of: " + ", ".join(MEMBERS))
     ap.add_argument("--table", default="", help="write the markdown table here too")
