@@ -39,6 +39,7 @@ Simulation::~Simulation() {
   if (runup_csv_) fclose(runup_csv_);
   if (breaker_csv_) fclose(breaker_csv_);
   if (pressure_probe_csv_) fclose(pressure_probe_csv_);
+  if (overtopping_csv_) fclose(overtopping_csv_);
 }
 
 PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_name) {
@@ -83,6 +84,10 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
     PetscCall(PetscOptionsReal("-breaker_cell", "Cell side of the breaker-detection grid [d0], 1 <= cell <= 10", nullptr, breaker_cell_, &breaker_cell_, nullptr));
     PetscCall(PetscOptionsReal("-breaker_window", "Longest time from a jet's emission to its touchdown [s], > 0", nullptr, breaker_window_, &breaker_window_, nullptr));
     PetscCall(PetscOptionsInt("-breaker_min_cells", "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr, breaker_min_cells_, &breaker_min_cells_, nullptr));
+    const char *escape_names[] = {"stop", "remove"};
+    PetscInt escape = 0;
+    PetscCall(PetscOptionsEList("-escaped_particles", "What a fluid particle that leaves the domain does: stop (the run stops with an error) or remove (it is taken out of the run and counted) [-], stop or remove", nullptr, escape_names, 2, escape_names[0], &escape, nullptr));
+    escape_policy_ = escape == 1 ? EscapePolicy::kRemove : EscapePolicy::kStop;
     PetscCall(PetscOptionsInt("-breaker_pocket_probes", "Consecutive probes with an enclosed pocket of any size ahead of the jet that also count as its touchdown [-], 0 (off) to 100", nullptr, breaker_pocket_probes_, &breaker_pocket_probes_, nullptr));
     PetscOptionsEnd();
     if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
@@ -129,6 +134,7 @@ PetscErrorCode Simulation::initialize() {
                  "Option -gauge_x: gauge at x = %g m is outside the flume (%g m to %g m)", x, layout_.x_paddle,
                  layout_.x_end);
     PetscCall(mark_permeable_owned());
+    if (layout_.crest) overtopping_.setup(layout_.x_crest_land, mps_.d0);
     breaker_.setup(layout_, geometry_.box.ymax, breaker_cell_ * mps_.d0, breaker_min_cells_, breaker_window_,
                    breaker_pocket_probes_);
     if (wave_.type != "none") {
@@ -245,6 +251,7 @@ PetscErrorCode Simulation::step() {
   PetscCall(keep_fluid_off_walls());
   t_ += dt_;
   ++step_;
+  PetscCall(remove_escaped());
   PetscCall(check_state());
   PetscFunctionReturn(0);
 }
@@ -487,6 +494,11 @@ PetscErrorCode Simulation::record_probes() {
     max_runup_x_ = sx;
   }
   if (rank_ == 0 && runup_csv_) fprintf(runup_csv_, "%.6f,%.6g,%.6g,%.6g\n", t_, sx, sy, r);
+  if (layout_.crest) {
+    const double q = overtopping_.sample(t_);
+    if (rank_ == 0 && overtopping_csv_)
+      fprintf(overtopping_csv_, "%.6f,%.9g,%.9g\n", t_, overtopping_.volume_per_width(), q);
+  }
   BreakerObservation b;
   PetscCall(breaker_.observe(comm_, p_, t_, wavemaker_ ? wavemaker_->position(t_) : 0.0, &b));
   if (rank_ == 0 && breaker_csv_)
@@ -670,6 +682,30 @@ PetscErrorCode Simulation::keep_fluid_off_walls() {
   PetscFunctionReturn(0);
 }
 
+// -escaped_particles remove: fluid that left the domain box goes, each rank its own, before
+// the next migration (which could not place it); the step's list, gathered and sorted by
+// id, is the same on any rank count, and so are the totals and the first few logged.
+PetscErrorCode Simulation::remove_escaped() {
+  PetscFunctionBeginUser;
+  escaped_this_step_ = 0;
+  if (escape_policy_ != EscapePolicy::kRemove) PetscFunctionReturn(0);
+  escaped_local_.clear();
+  remove_escaped_fluid(p_, geometry_.box, t_, escaped_local_);
+  PetscCall(gather_escaped(comm_, escaped_local_, escaped_step_));
+  if (escaped_step_.empty()) PetscFunctionReturn(0);
+  escaped_this_step_ = static_cast<std::int64_t>(escaped_step_.size());
+  escaped_.removed += escaped_this_step_;
+  if (layout_.crest) overtopping_.add(escaped_step_, t_);
+  for (const EscapedParticle &e : escaped_step_) {
+    if (escaped_.first.size() >= EscapeRecord::kFirstKept) break;
+    escaped_.first.push_back(e);
+    PetscCall(PetscPrintf(comm_, "  step %" PetscInt_FMT ", t = %.6f s: fluid particle %lld left the domain at (%.4g, %.4g) m and was removed%s\n",
+                          step_, t_, static_cast<long long>(e.id), e.x, e.y,
+                          escaped_.first.size() == EscapeRecord::kFirstKept ? " (further removals: step_log.csv and summary.json)" : ""));
+  }
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode Simulation::check_state(const std::string &restored_from) {
   PetscFunctionBeginUser;
   // The first bad particle of each rank is a candidate; all ranks then stop together.
@@ -689,6 +725,9 @@ PetscErrorCode Simulation::check_state(const std::string &restored_from) {
   PetscCallMPI(MPI_Allreduce(&local, &cause, 1, MPI_INT, MPI_MIN, comm_));
   if (cause == 3) PetscFunctionReturn(0);
   std::string text = cause == 1 ? "A particle has a non-finite position, velocity or pressure" : "A particle left the domain";
+  if (cause == 2 && escape_policy_ == EscapePolicy::kStop)
+    text += layout_.crest ? " (over the crest's landward edge, the flume's end, water leaves: add -escaped_particles remove)"
+                          : " (-escaped_particles remove takes fluid that leaves out of the run instead)";
   // A damaged or foreign checkpoint is not a failure of this run: say where the state came from.
   if (!restored_from.empty())
     text = "Checkpoint " + restored_from + " cannot be continued: " +
@@ -751,7 +790,8 @@ PetscErrorCode Simulation::prepare_output_dir() {
         if (((name.rfind("step_", 0) == 0 || name.rfind("checkpoint_", 0) == 0) && entry.path().extension() == ".h5") ||
             name == "particles.xmf" ||
             name == "summary.json" || name == "step_log.csv" || name == "diagnostic_final.h5" ||
-            name == "runup.csv" || name == "gauges.csv" || name == "breaker.csv" || name == "pressure_probes.csv")
+            name == "runup.csv" || name == "gauges.csv" || name == "breaker.csv" || name == "pressure_probes.csv" ||
+            name == "overtopping.csv")
           fs::remove(entry.path(), ec);
       }
     }
@@ -783,8 +823,9 @@ PetscErrorCode Simulation::write_step_log() {
   std::int64_t n_local = static_cast<std::int64_t>(p_.n_owned), n_global = 0;
   PetscCallMPI(MPI_Reduce(&n_local, &n_global, 1, MPI_INT64_T, MPI_SUM, 0, comm_));
   if (rank_ == 0 && step_log_) {
-    fprintf(step_log_, "%" PetscInt_FMT ",%.9g,%.6g,%" PetscInt_FMT ",%.6g,%lld,%.4f\n", step_, t_, dt_,
-            stats_.last_ppe_iterations, stats_.max_speed, (long long)n_global, MPI_Wtime() - stats_.wall_start);
+    fprintf(step_log_, "%" PetscInt_FMT ",%.9g,%.6g,%" PetscInt_FMT ",%.6g,%lld,%.4f,%lld\n", step_, t_, dt_,
+            stats_.last_ppe_iterations, stats_.max_speed, (long long)n_global, MPI_Wtime() - stats_.wall_start,
+            (long long)escaped_this_step_);
     if (step_ % 100 == 0) fflush(step_log_);
   }
   PetscFunctionReturn(0);
@@ -849,6 +890,7 @@ PetscErrorCode Simulation::write_summary() {
     if (gauge_csv_) fflush(gauge_csv_);
     if (breaker_csv_) fflush(breaker_csv_);
     if (pressure_probe_csv_) fflush(pressure_probe_csv_);
+    if (overtopping_csv_) fflush(overtopping_csv_);
     std::int64_t total = 0;
     for (auto k : by_kind) total += k;
     nlohmann::json j;
@@ -875,6 +917,11 @@ PetscErrorCode Simulation::write_summary() {
     j["peak_memory_bytes_per_particle"] = total > 0 ? rss_sum / static_cast<double>(total) : 0.0;
     j["outputs"] = stats_.outputs;
     j["d0"] = mps_.d0;
+    nlohmann::json first = nlohmann::json::array();
+    for (const EscapedParticle &e : escaped_.first)
+      first.push_back({{"time", e.time}, {"id", e.id}, {"x", e.x}, {"y", e.y}});
+    j["escaped_particles"] = {{"policy", escape_policy_ == EscapePolicy::kRemove ? "remove" : "stop"},
+                              {"removed", escaped_.removed}, {"first", first}};
     if (case_type_ == "flume") {
       j["flume"] = {{"still_water_depth", layout_.depth}, {"x_toe", layout_.x_toe}, {"slope", layout_.slope},
                     {"permeable_thickness", layout_.permeable ? layout_.permeable_thickness : 0.0}};
@@ -894,6 +941,14 @@ PetscErrorCode Simulation::write_summary() {
       if (be.touchdown) br["jet_touchdown"] = {{"time", be.touchdown_time}, {"x", be.touchdown_x}, {"y", be.touchdown_y}};
       j["breaker"] = br;
       j["wall_reflections"] = reflections;
+      if (layout_.crest) {
+        const OvertoppingState &o = overtopping_.state();
+        j["overtopping"] = {{"crest_height", layout_.crest_y - layout_.depth}, {"crest_width", layout_.x_crest_land - layout_.x_crest},
+                            {"crest_x", layout_.x_crest}, {"crest_x_landward", layout_.x_crest_land},
+                            {"volume_per_width", overtopping_.volume_per_width()}, {"particles", o.particles},
+                            {"mean_discharge", overtopping_.mean_discharge(t_)},
+                            {"window", o.first_time >= 0 ? nlohmann::json::array({o.first_time, t_}) : nlohmann::json(nullptr)}};
+      }
       if (wavemaker_) {
         // The theory's numbers, so post-processing compares against exactly what was made.
         j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_}, {"period", wave_.period}};

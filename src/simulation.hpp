@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "boundary/breaker_detector.hpp"
+#include "boundary/escaped_particles.hpp"
+#include "boundary/overtopping.hpp"
 #include "cases/case_builder.hpp"
 #include "cases/drop_case.hpp"
 #include "cases/flume_case.hpp"
@@ -79,6 +81,7 @@ class Simulation {
   PetscErrorCode solve_ppe();
   PetscErrorCode correct();
   PetscErrorCode keep_fluid_off_walls();
+  PetscErrorCode remove_escaped();
   // Parts of the phases above.
   PetscErrorCode apply_collisions();
   PetscErrorCode apply_dynamic_stabilization();
@@ -146,6 +149,12 @@ class Simulation {
   // the paper's spacing, a flicker of one probe does not count.
   PetscInt breaker_pocket_probes_ = 3;
   double breaker_window_ = 1.0;
+  EscapePolicy escape_policy_ = EscapePolicy::kStop;
+  EscapeRecord escaped_;                            // global: the same on every rank
+  std::int64_t escaped_this_step_ = 0;              // global
+  std::vector<EscapedParticle> escaped_local_, escaped_step_;
+  OvertoppingMeter overtopping_;                    // flume with a crest only
+  FILE *overtopping_csv_ = nullptr;
   MpsConstants c_;
   // The Poisson source of -ppe_source, chosen once in read_options, and what it reads.
   PpeSourceFunction ppe_source_ = nullptr;

@@ -63,7 +63,7 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
   const fs::path dir(out_.output_dir);
   const RunState &r = restart_state_;
   PetscCall(open_series(dir / "step_log.csv", continue_series ? r.step_log_bytes : -1,
-                        "step,time,dt,ppe_iterations,max_velocity,particles,wall_time\n", &step_log_));
+                        "step,time,dt,ppe_iterations,max_velocity,particles,wall_time,escaped\n", &step_log_));
   if (case_type_ == "flume") {
     PetscCall(open_series(dir / "runup.csv", continue_series ? r.runup_bytes : -1,
                           "time,shoreline_x,shoreline_y,runup\n", &runup_csv_));
@@ -80,6 +80,9 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
                           "time,covered_air_cells,jet_tip_x,jet_tip_y,pocket_cells,pocket_front_x,pocket_y,"
                           "splash_particles,body_cells\n",
                           &breaker_csv_));
+    if (layout_.crest)
+      PetscCall(open_series(dir / "overtopping.csv", continue_series ? r.overtopping_bytes : -1,
+                            "time,volume_per_width,discharge\n", &overtopping_csv_));
   }
   if (!pressure_probe_xy_.empty()) {
     std::string header = "time";
@@ -120,10 +123,12 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   std::int64_t n_built_local = static_cast<std::int64_t>(p_.n_owned), n_built = 0, n_saved = 0;
   PetscCallMPI(MPI_Allreduce(&n_built_local, &n_built, 1, MPI_INT64_T, MPI_SUM, comm_));
   for (std::int64_t n : r.rank_rows) n_saved += n;
-  PetscCheck(n_saved == n_built, comm_, PETSC_ERR_ARG_INCOMP,
-             "Checkpoint %s holds %lld particles, but the case options give %lld: restart with the options it was "
-             "written with (stored in its /options attribute)",
-             ckpt_.restart.c_str(), static_cast<long long>(n_saved), static_cast<long long>(n_built));
+  // Particles removed as escaped water are no longer in the file but were built.
+  PetscCheck(n_saved + r.escaped.removed == n_built, comm_, PETSC_ERR_ARG_INCOMP,
+             "Checkpoint %s holds %lld particles (and %lld removed as escaped water), but the case options give %lld: "
+             "restart with the options it was written with (stored in its /options attribute)",
+             ckpt_.restart.c_str(), static_cast<long long>(n_saved), static_cast<long long>(r.escaped.removed),
+             static_cast<long long>(n_built));
   p_ = std::move(restored);
   step_ = static_cast<PetscInt>(r.step);
   t_ = r.time;
@@ -143,6 +148,8 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   max_runup_x_ = r.max_runup_x;
   breaker_.restore(r.breaker);
   wall_reflections_ = rank_ == 0 ? r.wall_reflections : 0;  // a global sum, counted once
+  escaped_ = r.escaped;                                      // global, held by every rank
+  overtopping_.restore(r.overtopping);
   stats_.outputs = static_cast<PetscInt>(r.outputs);
   stats_.ppe_iterations_sum = static_cast<PetscInt>(r.ppe_iterations_sum);
   stats_.ppe_iterations_max = static_cast<PetscInt>(r.ppe_iterations_max);
@@ -203,7 +210,10 @@ RunState Simulation::make_run_state() {
     s.gauges_bytes = series_bytes(gauge_csv_);
     s.breaker_bytes = series_bytes(breaker_csv_);
     s.pressure_probes_bytes = series_bytes(pressure_probe_csv_);
+    s.overtopping_bytes = series_bytes(overtopping_csv_);
   }
+  s.escaped = escaped_;
+  s.overtopping = overtopping_.state();
   s.breaker = breaker_.events();
   return s;
 }
@@ -216,9 +226,11 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   // Attributes must be written with the same value on every rank: rank 0's clock and file
   // sizes are the ones that count.
   double wall = s.wall_elapsed;
-  std::int64_t bytes[5] = {s.step_log_bytes, s.runup_bytes, s.gauges_bytes, s.breaker_bytes, s.pressure_probes_bytes};
+  std::int64_t bytes[6] = {s.step_log_bytes, s.runup_bytes, s.gauges_bytes, s.breaker_bytes, s.pressure_probes_bytes,
+                           s.overtopping_bytes};
   PetscCallMPI(MPI_Bcast(&wall, 1, MPI_DOUBLE, 0, comm_));
-  PetscCallMPI(MPI_Bcast(bytes, 5, MPI_INT64_T, 0, comm_));
+  PetscCallMPI(MPI_Bcast(bytes, 6, MPI_INT64_T, 0, comm_));
+  s.overtopping_bytes = bytes[5];
   PetscCallMPI(MPI_Allreduce(&wall_reflections_, &s.wall_reflections, 1, MPI_INT64_T, MPI_SUM, comm_));
   s.breaker_bytes = bytes[3];
   s.pressure_probes_bytes = bytes[4];

@@ -32,7 +32,8 @@ double FlumeLayout::bed_signed_distance(double x, double y, double *nx, double *
     }
   }
   const double dist = std::sqrt(best);
-  const bool solid = x > x_end || y < impermeable_y(x);
+  // Past a crest's landward edge there is no bed: water there has left the flume.
+  const bool solid = crest ? x <= x_end && y < impermeable_y(x) : x > x_end || y < impermeable_y(x);
   if (nx && ny) {
     if (dist > 0.0) {
       const double s = solid ? -1.0 : 1.0;
@@ -68,6 +69,8 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
   PetscCall(PetscOptionsReal("-permeable_grain_size", "Drag length D of the layer (eq. 10) [m], 0 (d0) or > 0", nullptr, p.permeable_grain_size, &p.permeable_grain_size, nullptr));
   PetscCall(PetscOptionsReal("-damping_length", "Absorbing zone before the end wall [m], 0 (none) or 0 < length < flume_length - flume_flat_length on a slope, < flume_length on a flat channel", nullptr, p.damping_length, &p.damping_length, nullptr));
   PetscCall(PetscOptionsReal("-damping_rate", "Velocity relaxation rate at the end wall, ramped up quadratically over the zone [1/s], > 0", nullptr, p.damping_rate, &p.damping_rate, nullptr));
+  PetscCall(PetscOptionsReal("-flume_crest_height", "Crest at the slope's top, above still water, where the flume ends without an end wall (overtopping) [m], 0 (no crest) or d0 <= height <= flume_runup_height", nullptr, p.crest_height, &p.crest_height, nullptr));
+  PetscCall(PetscOptionsReal("-flume_crest_width", "Horizontal crest from the slope's top to the flume's landward end [m], > 0", nullptr, p.crest_width, &p.crest_width, nullptr));
   PetscOptionsEnd();
   p.permeable_start = start;
 
@@ -75,6 +78,17 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
   MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.flat_length) && p.flat_length > 0, "-flume_flat_length", p.flat_length, "flume_flat_length > 0");
   MPSFLUME_CHECK_RANGE(comm, p.slope >= 0 && p.slope <= 1, "-flume_slope", p.slope, "0 (flat channel) or 0 < flume_slope <= 1");
   MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.runup_height) && p.runup_height >= 0, "-flume_runup_height", p.runup_height, "flume_runup_height >= 0");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.crest_height) && (p.crest_height == 0 || (p.crest_height >= d0 && p.crest_height <= p.runup_height)),
+                       "-flume_crest_height", p.crest_height, "0 (no crest) or d0 = %g m <= flume_crest_height <= flume_runup_height = %g m",
+                       d0, p.runup_height);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.crest_width) && p.crest_width > 0, "-flume_crest_width", p.crest_width, "flume_crest_width > 0");
+  if (p.crest_height > 0) {
+    MPSFLUME_CHECK_RANGE(comm, p.slope > 0, "-flume_slope", p.slope, "0 < flume_slope <= 1 with -flume_crest_height > 0 (the crest tops a slope)");
+    MPSFLUME_CHECK_RANGE(comm, p.length == 0, "-flume_length", p.length, "0 with -flume_crest_height > 0 (the crest's landward edge ends the flume)");
+    MPSFLUME_CHECK_RANGE(comm, p.permeable_thickness == 0, "-permeable_thickness", p.permeable_thickness,
+                         "0 with -flume_crest_height > 0 (the crest is built on an impermeable slope)");
+    p.length = length_for_rise(p, p.depth + p.crest_height) + p.crest_width;
+  }
   if (p.slope == 0) {
     // A flat channel: the toe sits at the end wall, so bed_y is 0 everywhere.
     MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.length) && p.length >= 4 * d0, "-flume_length", p.length,
@@ -83,7 +97,8 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
                          "0 with -flume_slope 0 (the layer lies on a slope)");
     p.flat_length = p.length;
   }
-  const double min_length = p.slope > 0 ? length_for_rise(p, p.depth + p.runup_height) : p.length;
+  // A crest sets the length itself (above), below the slope's top.
+  const double min_length = p.crest_height > 0 ? p.length : p.slope > 0 ? length_for_rise(p, p.depth + p.runup_height) : p.length;
   MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.length) && (p.length == 0 || p.length >= min_length * (1 - 1e-12)), "-flume_length", p.length,
                        "0 (automatic) or flume_length >= flume_flat_length + (flume_depth + flume_runup_height) / flume_slope = %g m, "
                        "so that the slope top is flume_runup_height above still water", min_length);
@@ -142,8 +157,12 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
              "The flume needs flume_slope >= 0, flume_flat_length > 0 and, on a flat channel, flume_length > 0 (got %g, %g, %g)",
              flume.slope, flume.flat_length, flume.length);
   const bool flat = flume.slope == 0;
-  const double rise = flat ? 0.0 : flume.depth + flume.runup_height;
-  const double length = flume.length > 0 ? flume.length : length_for_rise(flume, rise);
+  const bool crest = !flat && flume.crest_height > 0;
+  // A crest sits on whole rows above the lattice's still-water line.
+  const double crest_y = crest ? (ny_water + std::max<std::int64_t>(1, std::llround(flume.crest_height / d0))) * d0 : 0.0;
+  const double rise = flat ? 0.0 : crest ? crest_y : flume.depth + flume.runup_height;
+  const double length = crest ? length_for_rise(flume, crest_y) + flume.crest_width
+                              : flume.length > 0 ? flume.length : length_for_rise(flume, rise);
   // The end wall face on a lattice line makes it a column of nodes like the tank's walls.
   const std::int64_t k_end = static_cast<std::int64_t>(std::ceil(length / d0 - 1e-9));
 
@@ -154,7 +173,13 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   L.x_toe = flat ? std::ceil(length / d0 - 1e-9) * d0 : flume.flat_length;
   L.slope = flume.slope;
   L.x_end = k_end * d0;
-  const double bed_top = L.slope * (L.x_end - L.x_toe);
+  L.crest = crest;
+  if (crest) {
+    L.crest_y = crest_y;
+    L.x_crest = L.x_toe + crest_y / L.slope;
+    L.x_crest_land = L.x_end;
+  }
+  const double bed_top = crest ? crest_y : L.slope * (L.x_end - L.x_toe);
   PetscCheck(bed_top >= rise * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "The slope ends at y = %g m, below flume_depth + flume_runup_height = %g m: lengthen -flume_length (%g m) to at least %g m",
              bed_top, rise, length, flat ? length : length_for_rise(flume, rise));
@@ -165,7 +190,7 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   }
   // The end wall stands at least a few rows above the slope's top so the corner is closed
   // even where the slope rises higher than the paddle.
-  L.end_wall_top = std::max(L.wall_top, bed_top + (nd + 1) * d0);
+  L.end_wall_top = crest ? bed_top : std::max(L.wall_top, bed_top + (nd + 1) * d0);
   L.x_bed_left = -(flume.paddle_clearance + (nd + 1) * d0);
   L.permeable = flume.permeable_thickness > 0;
   if (L.permeable) {
@@ -193,10 +218,15 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
     vertex(L.permeable_start, ys);
     vertex(L.permeable_start, ys - L.permeable_drop);
     vertex(L.x_end, bed_top - L.permeable_drop);
+  } else if (crest) {
+    vertex(L.x_crest, bed_top);
   } else {
     vertex(L.x_end, bed_top);
   }
-  vertex(L.x_end, L.end_wall_top + 1.0);
+  if (crest)
+    vertex(L.x_end + 1.0, bed_top);
+  else
+    vertex(L.x_end, L.end_wall_top + 1.0);
   const auto signed_distance = [&](double x, double y) { return L.bed_signed_distance(x, y); };
 
   // Lattice nodes sit at sigma = +-d0/2 on the flat bottom and the end wall, so the cuts
@@ -205,7 +235,7 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   const double wall_from = -d0, dummy_from = -(nd + 1) * d0;
   const double y_low = std::min(0.0, L.permeable ? L.slope * (L.permeable_start - L.x_toe) - L.permeable_drop : 0.0);
   const auto floor_index = [d0](double v) { return static_cast<std::int64_t>(std::floor(v / d0)); };
-  const std::int64_t i_min = floor_index(L.x_bed_left) - 1, i_max = k_end + nd + 2;
+  const std::int64_t i_min = floor_index(L.x_bed_left) - 1, i_max = crest ? k_end - 1 : k_end + nd + 2;
   const std::int64_t j_min = floor_index(y_low) - nd - 2, j_max = floor_index(std::max(L.wall_top, L.end_wall_top)) + 1;
 
   LatticeSink sink(p, rank, size);
@@ -236,7 +266,8 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   // the box leaves room so only water that truly leaves the flume is an error.
   const double margin = std::max(0.1, 20 * d0);
   geometry.box.xmin = L.x_bed_left - margin;
-  geometry.box.xmax = L.x_end + (nd + 1) * d0 + margin;
+  // Past a crest's landward edge the water has left: the domain ends there.
+  geometry.box.xmax = crest ? L.x_end : L.x_end + (nd + 1) * d0 + margin;
   geometry.box.ymin = y_low - (nd + 1) * d0 - margin;
   geometry.box.ymax = std::max({L.end_wall_top, L.wall_top, L.depth + std::max(0.5, 2 * flume.wall_height)}) + margin;
 
@@ -245,11 +276,17 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   if (L.permeable)
     std::snprintf(layer, sizeof(layer), ", permeable layer %g m thick from x = %g m", L.permeable_thickness,
                   L.permeable_start);
-  char line[512];
+  char end[160];
+  if (crest)
+    std::snprintf(end, sizeof(end), "crest %g m above still water from x = %g m to its landward edge, the flume's end, at x = %g m",
+                  L.crest_y - L.depth, L.x_crest, L.x_end);
+  else
+    std::snprintf(end, sizeof(end), "end wall at x = %g m", L.x_end);
+  char line[640];
   std::snprintf(line, sizeof(line),
-                "flume: depth %g m, toe at x = %g m, slope %g, end wall at x = %g m%s; %lld particles: "
+                "flume: depth %g m, toe at x = %g m, slope %g, %s%s; %lld particles: "
                 "%lld fluid (%lld permeable), %lld wall, %lld dummy, %lld wavemaker wall, %lld wavemaker dummy",
-                L.depth, L.x_toe, L.slope, L.x_end, layer, (long long)sink.count_global(),
+                L.depth, L.x_toe, L.slope, end, layer, (long long)sink.count_global(),
                 (long long)L.count[kFluid], (long long)L.count_permeable, (long long)L.count[kWall],
                 (long long)L.count[kDummy], (long long)L.count[kWavemakerWall],
                 (long long)L.count[kWavemakerDummy]);

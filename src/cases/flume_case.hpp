@@ -34,7 +34,16 @@
 // vertical face at permeable_start. Its nodes below still water are fluid (pore water,
 // permeable = 1); above still water the pores start dry (no particles). The impermeable
 // bed (wall and dummy rows) lies under the layer.
+//
+// With a crest (flume_crest_height Rc > 0, impermeable slope only) the bed polyline is flat
+// bottom - slope up to still water + Rc - horizontal crest, carried on far past the crest's
+// landward edge so that no vertical face ends it. Lattice nodes stop at the landward edge
+// (x_end), and so does the domain box: there is no end wall, and water that crosses the
+// edge leaves the domain (with -escaped_particles remove it is taken out and counted as
+// overtopping). Rc is rounded to whole rows, so the crest's wall row is centred d0/2 below
+// its surface like the flat bottom's.
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -60,12 +69,15 @@ struct FlumeParams {
   double permeable_grain_size = 0.0;  // D of eq. (10) (m); 0: d0
   double damping_length = 0.0;    // absorbing zone before the end wall (m); 0: none
   double damping_rate = 20.0;     // relaxation rate at the end wall (1/s)
+  double crest_height = 0.0;      // crest above still water (m); 0: no crest, the slope meets the end wall
+  double crest_width = 0.1;       // horizontal crest from the slope's top to the landward edge (m)
 };
 
 // Collective. Reads the -flume_* and -permeable_* keys, checks their ranges (an error names
 // the key, the value and the allowed range) and resolves the defaults that depend on other
 // values: permeable_start (the toe), permeable_grain_size (d0) and length (automatic: the
-// slope reaches depth + runup_height, rounded up to the lattice).
+// slope reaches depth + runup_height, rounded up to the lattice; with a crest, the slope
+// reaches depth + crest_height and the crest's width follows).
 PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParams &p);
 
 // What the run needs to know about the built geometry.
@@ -85,6 +97,13 @@ struct FlumeLayout {
   double permeable_drop = 0.0;       // vertical thickness: thickness * sqrt(1 + slope^2)
   double damping_start = 0.0;        // absorbing zone [damping_start, x_end); none if damping_rate = 0
   double damping_rate = 0.0;
+  // With -flume_crest_height > 0 the slope rises to crest_y, a horizontal crest runs from
+  // x_crest to x_crest_land = x_end (a lattice line) and the domain ends there: no end wall,
+  // water that crosses the landward edge has left the flume.
+  bool crest = false;
+  double crest_y = 0.0;        // crest surface (a lattice line: still water + whole rows)
+  double x_crest = 0.0;        // seaward edge, where the slope meets the crest
+  double x_crest_land = 0.0;   // landward edge
   std::int64_t count[kNumKinds] = {};  // global particles by kind
   std::int64_t count_permeable = 0;    // fluid particles starting inside the layer
 
@@ -92,6 +111,7 @@ struct FlumeLayout {
   // is one); held constant beyond x_end.
   double bed_y(double x) const {
     const double xc = x < x_end ? x : x_end;
+    if (crest) return xc <= x_toe ? 0.0 : std::min(slope * (xc - x_toe), crest_y);
     return xc <= x_toe ? 0.0 : slope * (xc - x_toe);
   }
   // Top of the impermeable rows: bed_y less the layer where there is one.

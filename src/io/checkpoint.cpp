@@ -47,6 +47,10 @@ H5State to_h5(const RunState &s) {
             {"breaker_bytes", s.breaker_bytes},
             {"pressure_probes_bytes", s.pressure_probes_bytes},
             {"wall_reflections", s.wall_reflections},
+            {"escaped_removed", s.escaped.removed},
+            {"overtopping_particles", s.overtopping.particles},
+            {"overtopping_sample_particles", s.overtopping.sample_particles},
+            {"overtopping_bytes", s.overtopping_bytes},
             {"breaker_jet", s.breaker.jet ? 1 : 0},
             {"breaker_touchdown", s.breaker.touchdown ? 1 : 0},
             {"breaker_first_jet", s.breaker.first_jet ? 1 : 0},
@@ -76,7 +80,19 @@ H5State to_h5(const RunState &s) {
              {"breaker_touchdown_x", s.breaker.touchdown_x},
              {"breaker_touchdown_y", s.breaker.touchdown_y},
              {"breaker_max_splash_time", s.breaker.max_splash_time},
-             {"imbalance", s.decomposition.imbalance}};
+             {"imbalance", s.decomposition.imbalance},
+             {"overtopping_first_time", s.overtopping.first_time},
+             {"overtopping_sample_time", s.overtopping.sample_time}};
+  auto &esc_id = h.int_arrays["escaped_first_id"];
+  auto &esc_time = h.real_arrays["escaped_first_time"];
+  auto &esc_x = h.real_arrays["escaped_first_x"];
+  auto &esc_y = h.real_arrays["escaped_first_y"];
+  for (const auto &e : s.escaped.first) {
+    esc_id.push_back(e.id);
+    esc_time.push_back(e.time);
+    esc_x.push_back(e.x);
+    esc_y.push_back(e.y);
+  }
   h.int_arrays["block_owner"].assign(s.block_owner.begin(), s.block_owner.end());
   h.int_arrays["rank_rows"] = s.rank_rows;
   h.real_arrays["breaker_overhang_time"] = s.breaker.overhang_time;
@@ -124,6 +140,32 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   const auto probes = h.ints.find("pressure_probes_bytes");
   s.pressure_probes_bytes = probes != h.ints.end() ? probes->second : -1;
   PetscCall(lookup(h.ints, "wall_reflections", path, &s.wall_reflections));
+  // Optional: a checkpoint from before escaped water and overtopping had none to continue.
+  const auto optional_int = [&h](const char *name, std::int64_t fallback) {
+    const auto it = h.ints.find(name);
+    return it != h.ints.end() ? it->second : fallback;
+  };
+  const auto optional_real = [&h](const char *name, double fallback) {
+    const auto it = h.reals.find(name);
+    return it != h.reals.end() ? it->second : fallback;
+  };
+  s.escaped.removed = optional_int("escaped_removed", 0);
+  s.overtopping.particles = optional_int("overtopping_particles", 0);
+  s.overtopping.sample_particles = optional_int("overtopping_sample_particles", 0);
+  s.overtopping_bytes = optional_int("overtopping_bytes", -1);
+  s.overtopping.first_time = optional_real("overtopping_first_time", -1.0);
+  s.overtopping.sample_time = optional_real("overtopping_sample_time", 0.0);
+  s.escaped.first.clear();
+  const auto esc_id = h.int_arrays.find("escaped_first_id");
+  if (esc_id != h.int_arrays.end()) {
+    std::vector<double> et, ex, ey;
+    PetscCall(lookup(h.real_arrays, "escaped_first_time", path, &et));
+    PetscCall(lookup(h.real_arrays, "escaped_first_x", path, &ex));
+    PetscCall(lookup(h.real_arrays, "escaped_first_y", path, &ey));
+    PetscCheck(et.size() == esc_id->second.size() && ex.size() == et.size() && ey.size() == et.size(), PETSC_COMM_SELF,
+               PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: the escaped-particle arrays differ in length", path.c_str());
+    for (std::size_t k = 0; k < et.size(); ++k) s.escaped.first.push_back({et[k], esc_id->second[k], ex[k], ey[k]});
+  }
   std::int64_t flags[3] = {0, 0, 0};
   PetscCall(lookup(h.ints, "breaker_jet", path, &flags[0]));
   PetscCall(lookup(h.ints, "breaker_touchdown", path, &flags[1]));

@@ -17,6 +17,8 @@
 #include <petscsys.h>
 
 #include "boundary/breaker_detector.hpp"
+#include "boundary/escaped_particles.hpp"
+#include "boundary/overtopping.hpp"
 #include "core/params.hpp"
 #include "core/particles.hpp"
 #include "io/xdmf_writer.hpp"
@@ -48,6 +50,11 @@ struct RunState {
   std::int64_t pressure_probes_bytes = -1;  // absent from checkpoints written before probes existed
   BreakerEvents breaker;               // the breaker detector's record so far
   std::int64_t wall_reflections = 0;   // summed over ranks
+  // -escaped_particles remove: the particles taken out so far and the first few (absent from
+  // checkpoints written before removal existed: none), and a crest's overtopping record.
+  EscapeRecord escaped;
+  OvertoppingState overtopping;
+  std::int64_t overtopping_bytes = -1;
   std::vector<std::int64_t> rank_rows;  // owned particles per writing rank (set by write)
   std::int64_t ranks = 0;               // number of writing ranks (set by write)
 };

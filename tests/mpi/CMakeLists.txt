@@ -73,3 +73,12 @@ add_test(NAME every_snapshot_of_a_rebalanced_4_rank_run_has_each_id_once
                  --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work --np 4)
 set_tests_properties(every_snapshot_of_a_rebalanced_4_rank_run_has_each_id_once PROPERTIES
                      ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 600 PROCESSORS 2 LABELS mpi)
+
+# -escaped_particles remove on a freely falling drop: the removals per step equal the
+# analytic free fall's on 1, 2 and 3 ranks, and a restart after some went continues exactly
+# (escaped_removal_check.py).
+add_test(NAME escaped_particles_are_removed_the_same_on_any_rank_count_and_across_a_restart
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/escaped_removal_check.py --exe ${MPSFLUME_EXE}
+                 --mpiexec ${MPIEXEC_EXECUTABLE} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work)
+set_tests_properties(escaped_particles_are_removed_the_same_on_any_rank_count_and_across_a_restart PROPERTIES
+                     ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 300 PROCESSORS 2 LABELS mpi)

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <tuple>
+#include <utility>
 
 #include "boundary/surface_gauges.hpp"
 #include "cases/flume_case.hpp"
@@ -221,6 +222,15 @@ TEST(FlumeCase, read_params_resolves_defaults_and_rejects_out_of_range_values) {
     EXPECT_DOUBLE_EQ(f.permeable_start, 1.0);
     EXPECT_DOUBLE_EQ(f.permeable_grain_size, 0.005);
     EXPECT_NEAR(f.length, 5.0, 1e-12);
+    EXPECT_EQ(f.crest_height, 0.0);
+  }
+  {
+    // A crest sets the length: toe + (depth + crest) / slope + width.
+    ASSERT_EQ(PetscOptionsSetValue(nullptr, "-flume_crest_height", "0.05"), 0);
+    FlumeParams f;
+    ASSERT_EQ(read_flume_params(PETSC_COMM_SELF, mps, f), 0);
+    EXPECT_NEAR(f.length, 1.0 + 0.30 / 0.1 + 0.1, 1e-12);
+    ASSERT_EQ(PetscOptionsClearValue(nullptr, "-flume_crest_height"), 0);
   }
   {
     ASSERT_EQ(PetscOptionsSetValue(nullptr, "-flume_flat_length", "2.0"), 0);
@@ -234,13 +244,29 @@ TEST(FlumeCase, read_params_resolves_defaults_and_rejects_out_of_range_values) {
                           {"-flume_slope", "0"},
                           {"-flume_depth", "0.001"},
                           {"-permeable_cd", "-1"},
-                          {"-permeable_alpha", "7"}};
+                          {"-permeable_alpha", "7"},
+                          {"-flume_crest_height", "0.2"},  // above the slope's top (runup_height 0.15)
+                          {"-flume_crest_height", "-0.05"},
+                          {"-flume_crest_height", "0.001"},  // under d0
+                          {"-flume_crest_width", "0"}};
   ASSERT_EQ(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), 0);
   for (const auto &kv : bad) {
     ASSERT_EQ(PetscOptionsSetValue(nullptr, kv[0], kv[1]), 0);
     FlumeParams f;
     EXPECT_NE(read_flume_params(PETSC_COMM_SELF, mps, f), 0) << kv[0] << " " << kv[1];
     ASSERT_EQ(PetscOptionsClearValue(nullptr, kv[0]), 0);
+  }
+  {
+    // A crest with a flat channel, a given length or a permeable layer.
+    ASSERT_EQ(PetscOptionsSetValue(nullptr, "-flume_crest_height", "0.05"), 0);
+    for (const auto &kv : {std::pair<const char *, const char *>{"-flume_slope", "0"}, {"-flume_length", "6"},
+                           {"-permeable_thickness", "0.05"}}) {
+      ASSERT_EQ(PetscOptionsSetValue(nullptr, kv.first, kv.second), 0);
+      FlumeParams f;
+      EXPECT_NE(read_flume_params(PETSC_COMM_SELF, mps, f), 0) << kv.first << " " << kv.second;
+      ASSERT_EQ(PetscOptionsClearValue(nullptr, kv.first), 0);
+    }
+    ASSERT_EQ(PetscOptionsClearValue(nullptr, "-flume_crest_height"), 0);
   }
   {
     // The layer must start on the slope.
@@ -357,4 +383,56 @@ TEST(SurfaceGauges, runup_tongue_is_found_and_a_detached_blob_is_not) {
   Particles dry;
   ASSERT_EQ(measure_runup(PETSC_COMM_SELF, dry, L, d0, &sx, &sy), 0);
   EXPECT_TRUE(std::isnan(sx) && std::isnan(sy));
+}
+
+// A crest (-flume_crest_height 0.05, width 0.1) at d0 = 1 cm on the default 1/10 slope from
+// x = 1 m and 0.25 m of water: the slope rises to y = 0.30 m at x = 1 + 0.30 / 0.1 = 4 m, the
+// crest runs to x = 4.1 m, and the flume and its domain end there.
+TEST(FlumeCase, crest_tops_the_slope_and_the_domain_ends_at_its_landward_edge) {
+  const double d0 = 0.01;
+  FlumeParams f = default_flume();
+  f.crest_height = 0.05;
+  f.crest_width = 0.1;
+  const Built b = build(f, d0);
+  const FlumeLayout &L = b.layout;
+  ASSERT_TRUE(L.crest);
+  EXPECT_NEAR(L.crest_y, 0.30, 1e-12);
+  EXPECT_NEAR(L.x_crest, 4.0, 1e-9);
+  EXPECT_NEAR(L.x_end, 4.1, 1e-9);
+  EXPECT_EQ(L.x_crest_land, L.x_end);
+  EXPECT_NEAR(b.geometry.box.xmax, L.x_end, 1e-12);
+  EXPECT_NEAR(L.bed_y(4.05), 0.30, 1e-12);  // on the crest
+  EXPECT_NEAR(L.bed_y(3.5), 0.25, 1e-12);   // on the slope
+  double wall_row_top_crest = -1.0;
+  for (std::size_t i = 0; i < b.p.n_owned; ++i) {
+    const double x = b.p.x[i], y = b.p.y[i];
+    ASSERT_LT(x, L.x_end) << "no particle past the landward edge";
+    ASSERT_TRUE(b.geometry.box.contains(x, y)) << x << " " << y;
+    if (is_fluid(b.p.kind[i])) {
+      ASSERT_LT(y, L.depth) << "fluid above still water at x = " << x;
+    }
+    if (b.p.kind[i] == kWall && x > L.x_crest + 3 * d0) {
+      // The crest's wall row: centres d0/2 below its surface, nothing of it above.
+      EXPECT_NEAR(y, L.crest_y - 0.5 * d0, 1e-12) << "x = " << x;
+      wall_row_top_crest = std::max(wall_row_top_crest, y);
+    }
+    if (x > L.x_crest && !is_fluid(b.p.kind[i])) {
+      ASSERT_LT(y, L.crest_y) << "solid above the crest at x = " << x;
+    }
+  }
+  EXPECT_NEAR(wall_row_top_crest, 0.295, 1e-12);
+  // The crest's columns each hold one wall and 3 dummy rows (re_density 2.1: nd = 3, cut at
+  // sigma = -(nd + 1) d0), nothing more: there is no end wall at x_end.
+  std::map<long, int> solid_per_column;
+  for (std::size_t i = 0; i < b.p.n_owned; ++i)
+    if (!is_fluid(b.p.kind[i]) && b.p.x[i] > L.x_crest + 3 * d0) ++solid_per_column[std::lround(b.p.x[i] / d0 - 0.5)];
+  ASSERT_FALSE(solid_per_column.empty());
+  for (const auto &[column, n] : solid_per_column) EXPECT_EQ(n, 4) << "column " << column;
+  // Past the edge nothing is solid: a particle there is not put back onto the bed.
+  EXPECT_GT(L.bed_signed_distance(L.x_end + 0.5 * d0, L.crest_y - 2 * d0), 0.0);
+  EXPECT_LT(L.bed_signed_distance(L.x_end - 0.5 * d0, L.crest_y - 0.5 * d0), 0.0);
+  // Without a crest the same slope still ends at the end wall (today's geometry).
+  const Built plain = build(default_flume(), d0);
+  EXPECT_FALSE(plain.layout.crest);
+  EXPECT_GT(plain.geometry.box.xmax, plain.layout.x_end);
 }
