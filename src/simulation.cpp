@@ -84,11 +84,11 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
     PetscCall(PetscOptionsReal("-breaker_cell", "Cell side of the breaker-detection grid [d0], 1 <= cell <= 10", nullptr, breaker_cell_, &breaker_cell_, nullptr));
     PetscCall(PetscOptionsReal("-breaker_window", "Longest time from a jet's emission to its touchdown [s], > 0", nullptr, breaker_window_, &breaker_window_, nullptr));
     PetscCall(PetscOptionsInt("-breaker_min_cells", "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr, breaker_min_cells_, &breaker_min_cells_, nullptr));
+    PetscCall(PetscOptionsInt("-breaker_pocket_probes", "Consecutive probes with an enclosed pocket of any size ahead of the jet that also count as its touchdown [-], 0 (off) to 100", nullptr, breaker_pocket_probes_, &breaker_pocket_probes_, nullptr));
     const char *escape_names[] = {"stop", "remove"};
     PetscInt escape = 0;
     PetscCall(PetscOptionsEList("-escaped_particles", "What a fluid particle that leaves the domain does: stop (the run stops with an error) or remove (it is taken out of the run and counted) [-], stop or remove", nullptr, escape_names, 2, escape_names[0], &escape, nullptr));
     escape_policy_ = escape == 1 ? EscapePolicy::kRemove : EscapePolicy::kStop;
-    PetscCall(PetscOptionsInt("-breaker_pocket_probes", "Consecutive probes with an enclosed pocket of any size ahead of the jet that also count as its touchdown [-], 0 (off) to 100", nullptr, breaker_pocket_probes_, &breaker_pocket_probes_, nullptr));
     PetscOptionsEnd();
     if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
     PetscCheck(!probes_set || (n_probe_values > 0 && n_probe_values % 2 == 0), comm, PETSC_ERR_ARG_SIZ,
@@ -487,6 +487,8 @@ PetscErrorCode Simulation::record_probes() {
   }
   double sx = std::numeric_limits<double>::quiet_NaN(), sy = sx;
   if (layout_.slope > 0) PetscCall(measure_runup(comm_, p_, layout_, mps_.d0, &sx, &sy));
+  // Water on a crest is overtopping, not runup: the runup reaches at most the crest.
+  if (layout_.crest && sy > layout_.crest_y) sy = layout_.crest_y;
   const double r = sy - layout_.depth;
   if (std::isfinite(r) && r > max_runup_) {
     max_runup_ = r;

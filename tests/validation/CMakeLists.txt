@@ -20,6 +20,7 @@ set_tests_properties(slope_runup_is_smaller_on_the_permeable_slope PROPERTIES PR
 mpsflume_validation(failing_runs_stop_clearly_and_keep_earlier_output run_failure_check.py 2 600)
 mpsflume_validation(elliptical_drop_follows_the_exact_solution drop_check.py 1 300)
 mpsflume_validation(escaped_water_leaves_a_low_tank_and_the_rest_is_conserved escaped_water_check.py 1 600)
+mpsflume_validation(overtopping_volume_equals_the_water_that_left_over_the_crest overtopping_check.py 1 600)
 
 # A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4
 # at a time on the 2 cores it reserves; the seed (MPSFLUME_FUZZ_SEED) is printed.
