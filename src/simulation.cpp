@@ -131,7 +131,9 @@ PetscErrorCode Simulation::initialize() {
     PetscCall(mark_permeable_owned());
     breaker_.setup(layout_, geometry_.box.ymax, breaker_cell_ * mps_.d0, breaker_min_cells_, breaker_window_,
                    breaker_pocket_probes_);
-    if (wave_.type != "none") {
+    if (wave_.type == "irregular") {
+      PetscCall(make_irregular_wavemaker());
+    } else if (wave_.type != "none") {
       const double h = layout_.depth;
       wave_height_local_ = wave_.height > 0 ? wave_.height
                                             : shoal_offshore_height(wave_.height_offshore, wave_.period, h, mps_.gravity);
@@ -896,13 +898,26 @@ PetscErrorCode Simulation::write_summary() {
       j["wall_reflections"] = reflections;
       if (wavemaker_) {
         // The theory's numbers, so post-processing compares against exactly what was made.
-        j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_}, {"period", wave_.period}};
+        j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_},
+                     {"period", wave_.type == "irregular" ? wave_.tp : wave_.period}};
         if (const CnoidalWave *cw = wavemaker_->cnoidal_wave())
           j["wave"]["theory"] = {{"celerity", cw->C}, {"wavelength", cw->L}, {"crest_elevation", cw->eta_crest},
                                  {"trough_elevation", cw->eta_trough}, {"ursell", cw->ursell}, {"m", cw->m},
                                  {"one_minus_m", cw->m1}, {"depth", cw->h}};
         else if (const SolitaryWave *sw = wavemaker_->solitary_wave())
           j["wave"]["theory"] = {{"celerity", sw->c}, {"stroke", stroke(*sw)}, {"depth", sw->h}};
+        else if (const IrregularWave *iw = wavemaker_->irregular_wave()) {
+          const IrregularWaveSpec &sp = iw->spec();
+          // density_scale: S(f) = density_scale * shape(f) (irregular_wave.hpp), the target the
+          // spectrum plots compare against.
+          j["wave"]["theory"] = {{"spectrum", to_string(sp.spectrum)}, {"hm0", sp.hm0}, {"tp", sp.tp},
+                                 {"gamma", iw->gamma()},
+                                 {"seed", sp.seed}, {"components", sp.components},
+                                 {"f_min", kBandLow * iw->fp()}, {"f_max", kBandHigh * iw->fp()}, {"df", iw->df()},
+                                 {"density_scale", iw->density_scale()},
+                                 {"dropped_fraction", iw->dropped_fraction()}, {"kp_h", iw->kp_h()},
+                                 {"significant_stroke", iw->significant_stroke()}, {"depth", iw->depth()}};
+        }
       }
     }
     if (case_type_ == "drop") j["drop"] = {{"radius", drop_.radius}, {"strain_rate", drop_.strain_rate}};

@@ -95,6 +95,7 @@ class Simulation {
   PetscErrorCode stop_at_extreme(PetscErrorCode code, const std::string &cause,
                                  const std::function<double(std::size_t)> &score, PetscInt step, double t);
   PetscErrorCode move_wavemaker();
+  PetscErrorCode make_irregular_wavemaker();
   PetscErrorCode mark_permeable_owned();
   PetscErrorCode record_probes();
   PetscErrorCode record_pressure_probes();

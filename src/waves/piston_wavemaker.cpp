@@ -30,7 +30,8 @@ WaveTheory parse_wave_theory(const std::string& name) {
   if (name == "none") return WaveTheory::kNone;
   if (name == "cnoidal") return WaveTheory::kCnoidal;
   if (name == "solitary") return WaveTheory::kSolitary;
-  throw std::invalid_argument("wave theory must be \"none\", \"cnoidal\" or \"solitary\", got \"" +
+  if (name == "irregular") return WaveTheory::kIrregular;
+  throw std::invalid_argument("wave theory must be \"none\", \"cnoidal\", \"solitary\" or \"irregular\", got \"" +
                               name + "\"");
 }
 
@@ -39,6 +40,7 @@ const char* to_string(WaveTheory theory) {
     case WaveTheory::kNone: return "none";
     case WaveTheory::kCnoidal: return "cnoidal";
     case WaveTheory::kSolitary: return "solitary";
+    case WaveTheory::kIrregular: return "irregular";
   }
   return "unknown";
 }
@@ -52,6 +54,9 @@ PistonWavemaker::PistonWavemaker(WaveTheory theory, double H, double T, double h
     stroke_estimate_ = stroke(*solitary_);
     return;
   }
+  // A random sea is not given by one height and period.
+  if (theory == WaveTheory::kIrregular)
+    throw std::invalid_argument("wave theory \"irregular\" needs the spectrum constructor");
 
   cnoidal_ = make_cnoidal_wave(H, T, h, g);
   if (!(ramp_periods >= 0.0) || !std::isfinite(ramp_periods)) {
@@ -88,6 +93,11 @@ PistonWavemaker::PistonWavemaker(WaveTheory theory, double H, double T, double h
   stroke_estimate_ = w.L / w.h * forward / substeps_per_period;
 }
 
+PistonWavemaker::PistonWavemaker(const IrregularWaveSpec& spec, double h, double g)
+    : theory_(WaveTheory::kIrregular), irregular_(IrregularWave(spec, h, g)) {
+  stroke_estimate_ = irregular_->significant_stroke();
+}
+
 double PistonWavemaker::ramp(double t) const {
   if (t >= ramp_time_) return 1.0;
   return 0.5 * (1.0 - std::cos(kPi * t / ramp_time_));
@@ -115,6 +125,7 @@ double PistonWavemaker::position(double t) {
   switch (theory_) {
     case WaveTheory::kNone: return 0.0;
     case WaveTheory::kSolitary: return paddle_position(*solitary_, t);
+    case WaveTheory::kIrregular: return irregular_->position(t);
     case WaveTheory::kCnoidal: break;
   }
   if (!(t > 0.0)) return 0.0;
@@ -138,6 +149,7 @@ double PistonWavemaker::velocity(double t) {
   switch (theory_) {
     case WaveTheory::kNone: return 0.0;
     case WaveTheory::kSolitary: return paddle_velocity(*solitary_, t);
+    case WaveTheory::kIrregular: return irregular_->velocity(t);
     case WaveTheory::kCnoidal: break;
   }
   if (t < 0.0) return 0.0;
@@ -150,6 +162,7 @@ std::pair<double, double> PistonWavemaker::displacement_bounds(double t_end) {
   if (theory_ == WaveTheory::kNone || !(t_end > 0.0)) return {lo, hi};
   // Goring's paddle only ever moves forward (its velocity is c eta / (h + eta) with eta > 0).
   if (theory_ == WaveTheory::kSolitary) return {0.0, paddle_position(*solitary_, t_end)};
+  if (theory_ == WaveTheory::kIrregular) return irregular_->displacement_bounds(t_end);
   position(t_end);  // extends the stored nodes up to t_end and validates it
   const auto n_last = static_cast<std::size_t>(std::floor(t_end / dt_));
   for (std::size_t n = 0; n <= n_last; ++n) {

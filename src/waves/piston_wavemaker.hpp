@@ -20,13 +20,14 @@
 #include <vector>
 
 #include "waves/cnoidal_wave.hpp"
+#include "waves/irregular_wave.hpp"
 #include "waves/solitary_wave.hpp"
 
 namespace mpsflume {
 
-enum class WaveTheory { kNone, kCnoidal, kSolitary };
+enum class WaveTheory { kNone, kCnoidal, kSolitary, kIrregular };
 
-// "none", "cnoidal" or "solitary"; throws std::invalid_argument for anything else.
+// "none", "cnoidal", "solitary" or "irregular"; throws std::invalid_argument for anything else.
 WaveTheory parse_wave_theory(const std::string& name);
 const char* to_string(WaveTheory theory);
 
@@ -37,6 +38,8 @@ class PistonWavemaker {
   // Throws std::invalid_argument for inputs the chosen theory cannot use.
   PistonWavemaker(WaveTheory theory, double H, double T, double h, double g,
                   double ramp_periods = 0.0, int substeps_per_period = 2000);
+  // Irregular sea (kIrregular): the closed-form motion of IrregularWave at depth h.
+  PistonWavemaker(const IrregularWaveSpec& spec, double h, double g);
 
   WaveTheory theory() const { return theory_; }
 
@@ -58,12 +61,13 @@ class PistonWavemaker {
   // Forward excursion of the paddle over one period (m). For cnoidal this is the exact
   // steady-state max - min of X, (L/h) * integral over one period in theta of max(eta, 0);
   // it holds once the ramp is over, whatever offset the ramp left. For solitary it is the
-  // total stroke sqrt(16 H h / 3); 0 for none.
+  // total stroke sqrt(16 H h / 3); for irregular the significant stroke 4 sigma_X
+  // (IrregularWave::significant_stroke); 0 for none.
   double stroke_estimate() const { return stroke_estimate_; }
 
   // Smallest and largest X on the substep grid over [0, t_end] (m), for sizing the space
   // behind and in front of the paddle; the grid misses the true extremes by ~1e-5 of the
-  // stroke. Solitary: {0, X(t_end)}; none: {0, 0}.
+  // stroke. Solitary: {0, X(t_end)}; irregular: sampled every Tp / 200; none: {0, 0}.
   std::pair<double, double> displacement_bounds(double t_end);
 
   // Fixed RK4 substep (s); 0 unless cnoidal.
@@ -71,6 +75,7 @@ class PistonWavemaker {
 
   const CnoidalWave* cnoidal_wave() const { return cnoidal_ ? &*cnoidal_ : nullptr; }
   const SolitaryWave* solitary_wave() const { return solitary_ ? &*solitary_ : nullptr; }
+  const IrregularWave* irregular_wave() const { return irregular_ ? &*irregular_ : nullptr; }
 
  private:
   double ramp(double t) const;
@@ -81,6 +86,7 @@ class PistonWavemaker {
   WaveTheory theory_ = WaveTheory::kNone;
   std::optional<CnoidalWave> cnoidal_;
   std::optional<SolitaryWave> solitary_;
+  std::optional<IrregularWave> irregular_;
   double ramp_time_ = 0.0;
   double dt_ = 0.0;
   double drift_per_period_ = 0.0;

@@ -8,18 +8,27 @@ namespace mpsflume {
 
 PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
   PetscFunctionBeginUser;
-  const char *types[] = {"none", "cnoidal", "solitary"};
-  PetscInt which = p.type == "cnoidal" ? 1 : (p.type == "solitary" ? 2 : 0);
+  const char *types[] = {"none", "cnoidal", "solitary", "irregular"};
+  PetscInt which = p.type == "cnoidal" ? 1 : (p.type == "solitary" ? 2 : (p.type == "irregular" ? 3 : 0));
+  const char *spectra[] = {"jonswap", "pm"};
+  PetscInt spectrum = p.spectrum == "pm" ? 1 : 0;
   PetscBool allow = p.allow_breaking ? PETSC_TRUE : PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Waves (flume case)", nullptr);
-  PetscCall(PetscOptionsEList("-wave_type", "Piston wavemaker theory: none, cnoidal or solitary", nullptr, types, 3, types[which], &which, nullptr));
+  PetscCall(PetscOptionsEList("-wave_type", "Piston wavemaker theory: none, cnoidal, solitary or irregular (a random sea from -wave_spectrum)", nullptr, types, 4, types[which], &which, nullptr));
   PetscCall(PetscOptionsReal("-wave_height", "Local wave height at the wavemaker depth [m], >= 0 (0: from -wave_height_offshore)", nullptr, p.height, &p.height, nullptr));
   PetscCall(PetscOptionsReal("-wave_height_offshore", "Offshore (deep-water) wave height H0, shoaled to the wavemaker depth by linear theory [m], >= 0", nullptr, p.height_offshore, &p.height_offshore, nullptr));
   PetscCall(PetscOptionsReal("-wave_period", "Wave period (cnoidal) [s], > 0", nullptr, p.period, &p.period, nullptr));
-  PetscCall(PetscOptionsReal("-wave_ramp_periods", "Smooth start of the paddle over this many periods [-], 0 to 10", nullptr, p.ramp_periods, &p.ramp_periods, nullptr));
+  PetscCall(PetscOptionsReal("-wave_ramp_periods", "Smooth start of the paddle over this many periods (irregular: peak periods) [-], 0 to 10", nullptr, p.ramp_periods, &p.ramp_periods, nullptr));
   PetscCall(PetscOptionsBool("-wave_allow_breaking", "Allow a wave height above the breaking limit 0.78 h at the wavemaker", nullptr, allow, &allow, nullptr));
+  PetscCall(PetscOptionsEList("-wave_spectrum", "Spectrum of -wave_type irregular: jonswap or pm (Pierson-Moskowitz)", nullptr, spectra, 2, spectra[spectrum], &spectrum, nullptr));
+  PetscCall(PetscOptionsReal("-wave_hm0", "Target spectral significant wave height 4 sqrt(m0) at the wavemaker (irregular) [m], > 0 and <= 0.6 flume_depth", nullptr, p.hm0, &p.hm0, nullptr));
+  PetscCall(PetscOptionsReal("-wave_tp", "Peak period (irregular) [s], > 0, with kp flume_depth from 0.3 to 6", nullptr, p.tp, &p.tp, nullptr));
+  PetscCall(PetscOptionsReal("-wave_gamma", "JONSWAP peak enhancement factor (irregular, jonswap) [-], 1 to 10", nullptr, p.gamma, &p.gamma, nullptr));
+  PetscCall(PetscOptionsInt("-wave_seed", "Seed of the component phases (irregular); the same seed gives the same sea on any rank count and after a restart [-], >= 0", nullptr, p.seed, &p.seed, nullptr));
+  PetscCall(PetscOptionsInt("-wave_components", "Number of frequency components from 0.5 to 3 times the peak frequency (irregular) [-], 1 to 10000", nullptr, p.components, &p.components, nullptr));
   PetscOptionsEnd();
   p.type = types[which];
+  p.spectrum = spectra[spectrum];
   p.allow_breaking = allow == PETSC_TRUE;
   MPSFLUME_CHECK_RANGE(comm, p.height >= 0 && std::isfinite(p.height), "-wave_height", p.height, "wave_height >= 0");
   MPSFLUME_CHECK_RANGE(comm, p.height_offshore >= 0 && std::isfinite(p.height_offshore), "-wave_height_offshore", p.height_offshore,
@@ -27,7 +36,26 @@ PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
   MPSFLUME_CHECK_RANGE(comm, p.period > 0 && std::isfinite(p.period), "-wave_period", p.period, "wave_period > 0");
   MPSFLUME_CHECK_RANGE(comm, p.ramp_periods >= 0 && p.ramp_periods <= 10, "-wave_ramp_periods", p.ramp_periods,
                        "0 <= wave_ramp_periods <= 10");
-  PetscCheck(p.type == "none" || p.height > 0 || p.height_offshore > 0, comm, PETSC_ERR_ARG_WRONG, "Option -wave_type %s needs -wave_height or -wave_height_offshore > 0", p.type.c_str());
+  MPSFLUME_CHECK_RANGE(comm, p.tp > 0 && std::isfinite(p.tp), "-wave_tp", p.tp, "wave_tp > 0");
+  MPSFLUME_CHECK_RANGE(comm, p.gamma >= 1 && p.gamma <= 10, "-wave_gamma", p.gamma, "1 <= wave_gamma <= 10");
+  MPSFLUME_CHECK_RANGE(comm, p.seed >= 0, "-wave_seed", p.seed, "wave_seed >= 0");
+  MPSFLUME_CHECK_RANGE(comm, p.components >= 1 && p.components <= 10000, "-wave_components", p.components,
+                       "1 <= wave_components <= 10000");
+  MPSFLUME_CHECK_RANGE(comm, p.hm0 >= 0 && std::isfinite(p.hm0), "-wave_hm0", p.hm0,
+                       "wave_hm0 >= 0 (> 0 with -wave_type irregular)");
+  PetscCheck(p.type != "irregular" || p.hm0 > 0, comm, PETSC_ERR_ARG_WRONG, "Option -wave_type irregular needs -wave_hm0 > 0");
+  PetscCheck(p.type == "none" || p.type == "irregular" || p.height > 0 || p.height_offshore > 0, comm, PETSC_ERR_ARG_WRONG, "Option -wave_type %s needs -wave_height or -wave_height_offshore > 0", p.type.c_str());
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode check_irregular_wave(MPI_Comm comm, const WaveParams &p, double h, double kp_h) {
+  PetscFunctionBeginUser;
+  MPSFLUME_CHECK_RANGE(comm, p.allow_breaking || p.hm0 <= kIrregularMaxHm0OverDepth * h, "-wave_hm0", p.hm0,
+                       "wave_hm0 <= %g flume_depth = %g m (or -wave_allow_breaking)", kIrregularMaxHm0OverDepth,
+                       kIrregularMaxHm0OverDepth * h);
+  MPSFLUME_CHECK_RANGE(comm, kp_h >= kIrregularMinKpH && kp_h <= kIrregularMaxKpH, "-wave_tp", p.tp,
+                       "%g <= kp h <= %g at flume_depth %g m (here kp h = %.3g)", kIrregularMinKpH, kIrregularMaxKpH, h,
+                       kp_h);
   PetscFunctionReturn(0);
 }
 

@@ -1,0 +1,47 @@
+// The irregular-sea wavemaker of the flume case (-wave_type irregular): its keys checked against
+// the depth, so that an error names the key rather than the wave module's quantity, and the
+// sea it makes printed.
+
+#include <cstdint>
+#include <exception>
+
+#include "simulation.hpp"
+#include "waves/irregular_wave.hpp"
+
+namespace mpsflume {
+
+PetscErrorCode Simulation::make_irregular_wavemaker() {
+  PetscFunctionBeginUser;
+  constexpr double kPi = 3.14159265358979323846;
+  const double h = layout_.depth;
+  IrregularWaveSpec spec;
+  try {
+    spec.spectrum = parse_wave_spectrum(wave_.spectrum);
+  } catch (const std::exception &e) {
+    SETERRQ(comm_, PETSC_ERR_ARG_OUTOFRANGE, "Option -wave_spectrum: %s", e.what());
+  }
+  spec.hm0 = wave_.hm0;
+  spec.tp = wave_.tp;
+  spec.gamma = wave_.gamma;
+  spec.seed = static_cast<std::uint64_t>(wave_.seed);
+  spec.components = static_cast<int>(wave_.components);
+  spec.ramp_periods = wave_.ramp_periods;
+  const double kp_h = linear_wavenumber(2.0 * kPi / spec.tp, h, mps_.gravity) * h;
+  PetscCall(check_irregular_wave(comm_, wave_, h, kp_h));
+  try {
+    wavemaker_ = std::make_unique<PistonWavemaker>(spec, h, mps_.gravity);
+  } catch (const std::exception &e) {
+    SETERRQ(comm_, PETSC_ERR_ARG_OUTOFRANGE, "Wavemaker: %s", e.what());
+  }
+  wave_height_local_ = spec.hm0;
+  const IrregularWave &iw = *wavemaker_->irregular_wave();
+  PetscCall(PetscPrintf(comm_,
+                        "  irregular wave: %s, Hm0 = %.4f m, Tp = %.3f s at h = %.4f m, kp h = %.3f, %d components "
+                        "from %.3f to %.3f Hz (%.2f %% of m0 outside, dropped), seed %lld, significant stroke %.4f m\n",
+                        to_string(spec.spectrum), spec.hm0, spec.tp, h, iw.kp_h(), spec.components, kBandLow * iw.fp(),
+                        kBandHigh * iw.fp(), 100.0 * iw.dropped_fraction(), (long long)wave_.seed,
+                        iw.significant_stroke()));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace mpsflume
