@@ -916,7 +916,8 @@ PetscErrorCode Simulation::write_summary() {
                                  {"f_min", kBandLow * iw->fp()}, {"f_max", kBandHigh * iw->fp()}, {"df", iw->df()},
                                  {"density_scale", iw->density_scale()},
                                  {"dropped_fraction", iw->dropped_fraction()}, {"kp_h", iw->kp_h()},
-                                 {"significant_stroke", iw->significant_stroke()}, {"depth", iw->depth()}};
+                                 {"significant_stroke", iw->significant_stroke()}, {"depth", iw->depth()},
+                                 {"ramp_periods", sp.ramp_periods}};
         }
       }
     }

@@ -19,3 +19,8 @@ set_tests_properties(ensemble_table_reports_values_spread_and_margins PROPERTIES
 add_test(NAME breaker_report_picks_breaker_time_snapshot_and_draws
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/breaker_report_check.py)
 set_tests_properties(breaker_report_picks_breaker_time_snapshot_and_draws PROPERTIES TIMEOUT 120 LABELS jobs)
+
+# Wave, runup and overtopping statistics on made-up series with known answers (no solver run).
+add_test(NAME wave_stats_match_known_heights_periods_runup_and_discharge
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/wave_stats_check.py)
+set_tests_properties(wave_stats_match_known_heights_periods_runup_and_discharge PROPERTIES TIMEOUT 120 LABELS jobs)
