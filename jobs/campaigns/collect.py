@@ -10,7 +10,10 @@ its output/summary.json: status, steps, simulated_time, wall_time, ranks, partic
 particles_fluid, ppe_iterations_mean/max, max_runup_elevation/time/shoreline_x (flume cases),
 and, from the last step_NNNNNN.h5 if there is one, front_x (the largest x of a fluid particle:
 the dam-break surge front) and top_y (the highest fluid particle). A point without a
-summary.json gets status "missing".
+summary.json gets status "missing". Where jobs/post/wave_stats.py has been run on a point's
+output, its results follow as extra columns, after all of the above: hm0_gN, tp_gN, h_third_gN,
+h_max_gN, t_mean_gN for each gauge N of wave_stats.csv, and r2_percent, r_max, n_runup,
+overtopping_q from runup_stats.csv (a campaign without these files gets none of them).
 
 The plot has one panel per swept key: the metric (--metric; default max_runup_elevation where
 the points have it, else front_x, else wall_time) against that key's values, one line per
@@ -32,6 +35,26 @@ import numpy as np  # noqa: E402
 FIELDS = ["status", "steps", "simulated_time", "wall_time", "ranks", "particles_total", "particles_fluid",
           "ppe_iterations_mean", "ppe_iterations_max", "max_runup_elevation", "max_runup_time",
           "max_runup_shoreline_x", "front_x", "top_y"]
+
+
+WAVE_STAT_KEYS = ["hm0", "tp", "h_third", "h_max", "t_mean"]
+RUNUP_STAT_KEYS = ["r2_percent", "r_max", "n_runup", "overtopping_q"]
+
+
+def stats_row(case):
+    """Columns from wave_stats.csv / runup_stats.csv of the point's output, in file order."""
+    row = {}
+    path = os.path.join(case, "output", "wave_stats.csv")
+    if os.path.isfile(path):
+        with open(path) as f:
+            for g in csv.DictReader(f):
+                row.update({"%s_g%s" % (k, g["gauge"]): g.get(k, "") for k in WAVE_STAT_KEYS})
+    path = os.path.join(case, "output", "runup_stats.csv")
+    if os.path.isfile(path):
+        with open(path) as f:
+            for r in csv.DictReader(f):
+                row.update({k: r.get(k, "") for k in RUNUP_STAT_KEYS})
+    return row
 
 
 def summary_row(case):
@@ -90,6 +113,7 @@ def main(argv=None):
     vary_keys = list(meta.get("vary", {}).keys())
     set_keys = list(meta.get("set", {}).keys())
     rows = []
+    stat_columns = []
     for name in names:
         case = os.path.join(camp, name)
         with open(os.path.join(case, "point.json")) as f:
@@ -98,8 +122,11 @@ def main(argv=None):
         row.update({k: point["vary"].get(k, "") for k in vary_keys})
         row.update({k: point["set"].get(k, "") for k in set_keys if k not in vary_keys})
         row.update(summary_row(case))
+        extra = stats_row(case)
+        row.update(extra)
         rows.append(row)
-    columns = ["case"] + vary_keys + [k for k in set_keys if k not in vary_keys] + FIELDS
+        stat_columns = stat_columns + [k for k in extra if k not in stat_columns]
+    columns = ["case"] + vary_keys + [k for k in set_keys if k not in vary_keys] + FIELDS + stat_columns
     csv_path = args.csv or os.path.join(camp, "results.csv")
     with open(csv_path, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=columns)

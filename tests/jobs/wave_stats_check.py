@@ -144,6 +144,38 @@ res = subprocess.run([sys.executable, SCRIPT, work, "--start", "20", "--no-plot"
 ru = {k: float(v) for k, v in read_rows(os.path.join(work, "runup_stats.csv"))[0].items() if v != ""}
 check(res.returncode == 0 and near(ru["overtopping_q"], q, 1e-4) and ru["start"] == 20.0,
       "--start 20: q = %.6g m^3/s/m over [20, 104] s" % ru["overtopping_q"])
+
+# The campaign collector: a point with these files gets their columns after its usual ones;
+# a point without them leaves the cells empty.
+camp = os.path.join(work, "campaign")
+for name, stats in (("a", True), ("b", False)):
+    os.makedirs(os.path.join(camp, name, "output"))
+    with open(os.path.join(camp, name, "point.json"), "w") as f:
+        json.dump({"vary": {"wave_hm0": 0.03 if stats else 0.04}, "set": {}}, f)
+    with open(os.path.join(camp, name, "output", "summary.json"), "w") as f:
+        json.dump({"steps": 10, "simulated_time": 1.0}, f)
+    if stats:
+        for fname in ("wave_stats.csv", "runup_stats.csv"):
+            shutil.copy(os.path.join(work, fname), os.path.join(camp, name, "output", fname))
+with open(os.path.join(camp, "campaign.json"), "w") as f:
+    json.dump({"vary": {"wave_hm0": [0.03, 0.04]}, "set": {}}, f)
+with open(os.path.join(camp, "cases.txt"), "w") as f:
+    f.write("a\nb\n")
+collect = os.path.join(ROOT, "jobs", "campaigns", "collect.py")
+res = subprocess.run([sys.executable, collect, camp, "--metric", "steps"], capture_output=True, text=True)
+sys.path.insert(0, os.path.dirname(collect))
+import collect as collect_module  # noqa: E402
+with open(os.path.join(camp, "results.csv")) as f:
+    got = list(csv.DictReader(f))
+header = list(got[0].keys()) if got else []
+usual = ["case", "wave_hm0"] + collect_module.FIELDS
+check(res.returncode == 0 and header[:len(usual)] == usual, "collect.py keeps its columns and their order")
+check(header[len(usual):len(usual) + 2] == ["hm0_g1", "tp_g1"] and "hm0_g2" in header and "r2_percent" in header
+      and "overtopping_q" in header, "collect.py adds the gauges' and runup columns after them")
+last_waves = read_rows(os.path.join(work, "wave_stats.csv"))
+check(got[0]["hm0_g1"] == last_waves[0]["hm0"] and got[0]["tp_g2"] == last_waves[1]["tp"] and got[1]["hm0_g1"] == ""
+      and near(float(got[0]["r2_percent"]), ru["r2_percent"], 1e-12), "collect.py copies the values; empty without files")
+
 if not failures:
     shutil.rmtree(work)
 sys.exit(1 if failures else 0)
