@@ -918,6 +918,16 @@ PetscErrorCode Simulation::write_summary() {
                                  {"dropped_fraction", iw->dropped_fraction()}, {"kp_h", iw->kp_h()},
                                  {"significant_stroke", iw->significant_stroke()}, {"depth", iw->depth()},
                                  {"ramp_periods", sp.ramp_periods}};
+          // The component table itself, so that post-processing can rebuild the target
+          // surface eta(x, t) = sum a cos(omega t + phase - k x) at a gauge.
+          nlohmann::json f = nlohmann::json::array(), a = f, k = f, phase = f;
+          for (const WaveComponent &c : iw->components()) {
+            f.push_back(c.f);
+            a.push_back(c.amplitude);
+            k.push_back(c.k);
+            phase.push_back(c.phase);
+          }
+          j["wave"]["components"] = {{"f", f}, {"amplitude", a}, {"k", k}, {"phase", phase}};
         }
       }
     }

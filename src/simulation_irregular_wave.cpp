@@ -2,6 +2,7 @@
 // the depth, so that an error names the key rather than the wave module's quantity, and the
 // sea it makes printed.
 
+#include <algorithm>
 #include <cstdint>
 #include <exception>
 
@@ -35,12 +36,23 @@ PetscErrorCode Simulation::make_irregular_wavemaker() {
   }
   wave_height_local_ = spec.hm0;
   const IrregularWave &iw = *wavemaker_->irregular_wave();
+  // The piston slides on the bed, which ends -flume_paddle_clearance behind x = 0: a back
+  // stroke past it would leave the bed (flume_case.hpp). The scan costs N sines per sample,
+  // every Tp / 200; it covers the run up to ~1e8 sines (a second), which for the default
+  // 1000 components is 750 Tp.
+  const double scan_end = std::min(time_.end_time, 1.0e8 / (200.0 * spec.components) * spec.tp);
+  const std::pair<double, double> bounds = wavemaker_->displacement_bounds(scan_end);
+  PetscCheck(-bounds.first <= flume_.paddle_clearance, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+             "The irregular paddle moves %g m behind its rest position by t = %g s, more than -flume_paddle_clearance "
+             "%g m: raise the clearance (the significant stroke is %g m), or lower -wave_hm0",
+             -bounds.first, scan_end, flume_.paddle_clearance, iw.significant_stroke());
   PetscCall(PetscPrintf(comm_,
                         "  irregular wave: %s, Hm0 = %.4f m, Tp = %.3f s at h = %.4f m, kp h = %.3f, %d components "
-                        "from %.3f to %.3f Hz (%.2f %% of m0 outside, dropped), seed %lld, significant stroke %.4f m\n",
+                        "from %.3f to %.3f Hz (%.2f %% of m0 outside, dropped), seed %lld, significant stroke %.4f m, "
+                        "paddle from %.4f to %.4f m up to t = %g s\n",
                         to_string(spec.spectrum), spec.hm0, spec.tp, h, iw.kp_h(), spec.components, kBandLow * iw.fp(),
                         kBandHigh * iw.fp(), 100.0 * iw.dropped_fraction(), (long long)wave_.seed,
-                        iw.significant_stroke()));
+                        iw.significant_stroke(), bounds.first, bounds.second, scan_end));
   PetscFunctionReturn(0);
 }
 

@@ -110,6 +110,21 @@ def target_density(theory, f):
     return theory["density_scale"] * shape
 
 
+def target_elevation(wave, x, t):
+    """Linear target surface (m) at x from the paddle, from summary.json's component table
+    (eta = sum a cos(omega t + phase - k x), irregular_wave.hpp); None without the table."""
+    comp = wave.get("components") if wave else None
+    if not comp:
+        return None
+    f, a, k, ph = (np.asarray(comp[n], dtype=float) for n in ("f", "amplitude", "k", "phase"))
+    t = np.asarray(t, dtype=float)
+    eta = np.zeros_like(t)
+    for j in range(0, len(f), 200):  # blocks of components: bounded memory for long records
+        arg = 2.0 * np.pi * f[j:j + 200, None] * t[None, :] + (ph[j:j + 200] - k[j:j + 200] * x)[:, None]
+        eta += (a[j:j + 200, None] * np.cos(arg)).sum(axis=0)
+    return eta
+
+
 def runup_maxima(runup):
     """Highest runup between consecutive zero-down-crossings of runup minus its mean."""
     r = runup - runup.mean()

@@ -26,8 +26,8 @@ struct WaveParams {
 };
 
 // Limits of the irregular sea at the wavemaker depth h: Hm0 / h up to this unless
-// allow_breaking (the largest of ~200 waves is about 2 Hm0, so 0.6 h already lets single
-// waves break), and kp h within this range (below it the sea is too long for linear theory:
+// allow_breaking (the largest of ~200 waves is 1.6 to 1.8 Hm0, so at 0.6 h single waves
+// already reach the breaking limit 0.78 h), and kp h within this range (below it the sea is too long for linear theory:
 // the Ursell number of Hm0 ~ 0.06 h is already ~26; above it the waves no longer feel the
 // depth the flume is built for).
 constexpr double kIrregularMaxHm0OverDepth = 0.6;
