@@ -180,6 +180,27 @@ TEST(IrregularWave, PaddleStartsFromRestAndVelocityIsDerivative) {
   }
 }
 
+TEST(IrregularWave, ShallowWaterSurfaceIsPaddleFluxOverCelerity) {
+  // In shallow water the piston's flux h X'(t) leaves as a non-dispersive wave, eta = h X' / c
+  // with c = sqrt(g h): a check of the sign and phase that link position() and elevation()
+  // which does not use the transfer function. At h = 1 cm and Tp = 10 s, kh <= 0.06 over
+  // the band, where eta / (h X' / c) - 1 is O((kh)^2) ~ 4e-3 at most.
+  IrregularWaveSpec s = flume_spec();
+  s.hm0 = 1e-3;
+  s.tp = 10.0;
+  s.components = 200;
+  const double h = 0.01;
+  const IrregularWave w(s, h, kG);
+  const double c = std::sqrt(kG * h);
+  double worst = 0.0, largest = 0.0;
+  for (int j = 0; j < 2000; ++j) {
+    const double t = s.ramp_periods * s.tp + 0.1 * j;
+    worst = std::fmax(worst, std::fabs(w.elevation(0.0, t) - h * w.velocity(t) / c));
+    largest = std::fmax(largest, std::fabs(w.elevation(0.0, t)));
+  }
+  EXPECT_LT(worst, 5e-3 * largest);
+}
+
 TEST(IrregularWave, StrokeIsAmplitudeOverTransferFunction) {
   const IrregularWave w(flume_spec(), 0.25, kG);
   for (const WaveComponent& c : w.components()) {
