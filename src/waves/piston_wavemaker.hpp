@@ -1,5 +1,7 @@
 #pragma once
-// Piston wavemaker displacement X(t) for a permanent-form wave.
+// Piston wavemaker displacement X(t) for a permanent-form wave, or for an irregular sea, whose
+// closed-form motion (linear transfer function per component) IrregularWave gives and this
+// class passes on.
 //
 // The paddle moves with the depth-uniform velocity of the target wave at its own position,
 //     dX/dt = r(t) c eta(X, t) / (h + eta(X, t)),

@@ -28,6 +28,7 @@ Modes (each a CTest of its own):
           runup, breaker detection, wall reflection), coarse: its probe series
           (gauges.csv, runup.csv, breaker.csv) and the breaker record and wall-reflection
           count in summary.json must also equal the uninterrupted run's.
+  irregular  as `flume`, with the piston driven by an irregular sea (-wave_type irregular).
   probes  as `same`, with pressure probes (-pressure_probe) in the water column, on the
           floor ahead of the column (dry until the surge arrives, NaN until then) and in
           the air above the tank (NaN throughout), sampled every step: pressure_probes.csv of
@@ -54,7 +55,8 @@ from mpi_check import ROOT, argument_parser  # noqa: E402  (puts jobs/post on th
 from mpsflume_read import FIELDS, read_snapshot, snapshot_files  # noqa: E402
 
 ap = argument_parser(__doc__)
-ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "wall", "sigterm", "flume", "reuse", "probes"])
+ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "wall", "sigterm", "flume", "reuse", "probes",
+                                                    "irregular"])
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--np-restart", type=int, default=3)
 args = ap.parse_args()
@@ -74,12 +76,14 @@ if args.mode == "reuse":
     COMMON += ["-ppe_pc_reuse_steps", "4", "-ppe_pc_rebuild_growth", "1.05"]
 if args.mode == "probes":
     COMMON += ["-pressure_probe", "0.05,0.05,0.15,0.01,0.2,0.35", "-probe_interval", "1e-5"]
-if args.mode == "flume":
+if args.mode in ("flume", "irregular"):
     D0 = 0.02
     PRESSURE_SCALE = 1000 * 9.81 * 0.2
     COMMON = ["-options_file_yaml", os.path.join(ROOT, "input", "slope_permeable.yaml"), "-d0", str(D0),
               "-end_time", "100", "-output_interval", "0.02", "-probe_interval", "0.005", "-balance_interval", "5",
               "-balance_threshold", "1.01", "-log_interval", "20", "-wave_ramp_periods", "0.1"]
+    if args.mode == "irregular":
+        COMMON += ["-wave_type", "irregular", "-wave_hm0", "0.04", "-wave_tp", "1.2", "-wave_seed", "5"]
 failures = []
 
 
@@ -263,7 +267,7 @@ elif args.mode == "wall":
     run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
     compare_exact(final(ref), final(out), "restart from %s" % names[0])
     compare_records(ref, out)
-elif args.mode == "flume":
+elif args.mode in ("flume", "irregular"):
     ref = fresh("uninterrupted")
     run(args.np, ref, ["-max_steps", 2 * STEPS])
     out = fresh("checkpointed")
@@ -280,6 +284,9 @@ elif args.mode == "flume":
         a, b = json.load(f), json.load(g)
     check(a["breaker"] == b["breaker"] and a["wall_reflections"] == b["wall_reflections"],
           "breaker record and wall reflections (%d) as uninterrupted" % b["wall_reflections"])
+    if args.mode == "irregular":
+        check(a["wave"] == b["wave"] and len(b["wave"]["components"]["phase"]) == 1000,
+              "the irregular sea's component table as uninterrupted")
 else:
     out = fresh("ranks_signalled")
     rc, _ = run_until_signal(out, "term_ranks", 100000)
