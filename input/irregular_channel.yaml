@@ -4,8 +4,8 @@
 # wave Hm0 Lp^2 / h^3 = 9, in linear theory's range). Gauges at one and two peak wavelengths
 # from the paddle. The absorbing zone is 1.5 Lp long: the longest components (0.5 fp,
 # wavelength 4.6 m) are damped less well than the peak, which is one source of reflection
-# left in the channel. 1000 components repeat only after 1 / df = 400 Tp (600 s), so a record
-# of 200 waves does not see the sea twice.
+# left in the channel. 1000 components come back (sign-flipped) only after 1 / df = 400 Tp
+# (600 s), so a record of 200 waves does not see the sea twice.
 # jobs/bench/irregular_channel.py runs it and compares Hm0 and Tp at 2 Lp with the target.
 case: flume
 mps_scheme: paper

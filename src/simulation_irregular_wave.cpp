@@ -27,7 +27,14 @@ PetscErrorCode Simulation::make_irregular_wavemaker() {
   spec.seed = static_cast<std::uint64_t>(wave_.seed);
   spec.components = static_cast<int>(wave_.components);
   spec.ramp_periods = wave_.ramp_periods;
-  const double kp_h = linear_wavenumber(2.0 * kPi / spec.tp, h, mps_.gravity) * h;
+  double kp_h = 0.0;
+  try {
+    kp_h = linear_wavenumber(2.0 * kPi / spec.tp, h, mps_.gravity) * h;
+  } catch (const std::exception &e) {
+    // Only a period far outside any flume's (1e-300 s, 1e300 s) gets here.
+    SETERRQ(comm_, PETSC_ERR_ARG_OUTOFRANGE, "Option -wave_tp = %g: no linear wavenumber at flume_depth %g m (%s)",
+            spec.tp, h, e.what());
+  }
   PetscCall(check_irregular_wave(comm_, wave_, h, kp_h));
   try {
     wavemaker_ = std::make_unique<PistonWavemaker>(spec, h, mps_.gravity);
