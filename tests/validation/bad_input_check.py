@@ -101,6 +101,8 @@ bad = [
      "-wave_hm0 = 0.2 is out of range: allowed wave_hm0 <= 0.6 flume_depth = 0.15 m (or -wave_allow_breaking)"),
     (["-case", "flume", "-tank_height", "1", "-wave_type", "irregular", "-wave_hm0", "0.02", "-wave_tp", "20"],
      "-wave_tp = 20. is out of range: allowed 0.3 <= kp h <= 6 at flume_depth 0.25 m"),
+    (["-case", "flume", "-tank_height", "1", "-wave_type", "irregular", "-wave_hm0", "0.02", "-wave_tp", "1e-300"],
+     "Option -wave_tp = 1e-300: no linear wavenumber at flume_depth 0.25 m"),
     (["-case", "flume", "-tank_height", "1", "-wave_type", "irregular", "-wave_hm0", "0.05", "-end_time", "10",
       "-flume_paddle_clearance", "0.01"], ["The irregular paddle moves", "more than -flume_paddle_clearance 0.01 m"]),
     (["-output_dir", a_file], "exists and is not a directory"),
