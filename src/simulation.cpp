@@ -39,6 +39,7 @@ Simulation::~Simulation() {
   if (runup_csv_) fclose(runup_csv_);
   if (breaker_csv_) fclose(breaker_csv_);
   if (pressure_probe_csv_) fclose(pressure_probe_csv_);
+  if (paddle_csv_) fclose(paddle_csv_);
 }
 
 PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_name) {
@@ -67,6 +68,7 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
   PetscCall(read_checkpoint_params(comm, ckpt_));
   PetscCall(read_flume_params(comm, mps_, flume_));
   PetscCall(read_wave_params(comm, wave_));
+  PetscCall(read_paddle_absorption_params(comm, absorption_));
   PetscCall(read_drop_params(comm, mps_, case_type_ == "drop", drop_));
   {
     PetscReal xs[256];
@@ -155,6 +157,16 @@ PetscErrorCode Simulation::initialize() {
         PetscCall(PetscPrintf(comm_, "  solitary wave: H = %.4f m at h = %.4f m, stroke %.4f m\n", sw->H, sw->h, stroke(*sw)));
       }
       if (!warning.empty()) PetscCall(PetscPrintf(comm_, "  WARNING: %s\n", warning.c_str()));
+    }
+    if (absorption_.mode == "linear") {
+      // A paddle that only absorbs still needs a (motionless) target path to correct.
+      if (!wavemaker_)
+        wavemaker_ = std::make_unique<PistonWavemaker>(WaveTheory::kNone, 0.0, wave_.period, layout_.depth, mps_.gravity);
+      absorber_ = std::make_unique<PaddleAbsorber>(mps_.gravity, layout_.depth, absorption_.filter_time,
+                                                   absorption_.drift_time);
+      paddle_gauge_x_.assign(1, 0.0);
+      PetscCall(PetscPrintf(comm_, "  paddle absorption: linear, gauge %.2f d0 in front of the face, filter %.3f s, drift time %.1f s\n",
+                            absorption_.gauge_offset, absorption_.filter_time, absorption_.drift_time));
     }
   } else if (case_type_ == "drop") {
     PetscCall(build_drop_case(comm_, drop_, mps_, p_, geometry_));
@@ -246,6 +258,7 @@ PetscErrorCode Simulation::step() {
   t_ += dt_;
   ++step_;
   PetscCall(check_state());
+  PetscCall(observe_paddle_elevation());
   PetscFunctionReturn(0);
 }
 
@@ -446,14 +459,44 @@ PetscErrorCode Simulation::apply_dynamic_stabilization() {
 PetscErrorCode Simulation::move_wavemaker() {
   PetscFunctionBeginUser;
   if (!wavemaker_) PetscFunctionReturn(0);
-  const double dx = wavemaker_->position(t_ + dt_) - wavemaker_->position(t_);
-  const double u = wavemaker_->velocity(t_ + dt_);
+  double dx = 0.0, u = 0.0;
+  if (absorber_) {
+    const double before = paddle_position(t_);
+    absorber_->advance(dt_);
+    dx = paddle_position(t_ + dt_) - before;
+    u = wavemaker_->velocity(t_ + dt_) + absorber_->velocity();
+  } else {
+    dx = wavemaker_->position(t_ + dt_) - wavemaker_->position(t_);
+    u = wavemaker_->velocity(t_ + dt_);
+  }
   for (std::size_t i = 0; i < p_.n_owned; ++i) {
     if (!is_moving_wall(p_.kind[i])) continue;
     p_.x[i] += dx;
     p_.u[i] = u;
     p_.v[i] = 0.0;
   }
+  PetscFunctionReturn(0);
+}
+
+double Simulation::paddle_position(double t) {
+  const double x = wavemaker_->position(t);
+  return absorber_ ? x + absorber_->displacement() : x;
+}
+
+// The gauge follows the face at -paddle_absorption_gauge_offset d0: its window (+-d0) then
+// leaves out the first fluid column, which the wall's own pressure and keep_fluid_off_walls
+// push about, and spans about two columns. The reduction inside measure_surface_elevation
+// gives every rank the same elevation, so every rank moves the paddle alike.
+PetscErrorCode Simulation::observe_paddle_elevation() {
+  PetscFunctionBeginUser;
+  if (!absorber_) PetscFunctionReturn(0);
+  const double offset = absorption_.gauge_offset * mps_.d0;
+  const double face = paddle_position(t_);
+  paddle_gauge_x_[0] = layout_.x_paddle + face + offset;
+  PetscCall(measure_surface_elevation(comm_, p_, paddle_gauge_x_, mps_.d0, paddle_gauge_eta_, &layout_));
+  paddle_eta_measured_ = paddle_gauge_eta_[0] - layout_.depth;
+  paddle_eta_target_ = wavemaker_->target_elevation(t_, absorber_->displacement() + offset);
+  absorber_->observe(paddle_eta_measured_ - paddle_eta_target_, dt_);
   PetscFunctionReturn(0);
 }
 
@@ -470,6 +513,9 @@ PetscErrorCode Simulation::record_probes() {
   next_probe_ = advance_schedule(next_probe_, probe_interval_, t_ + 1e-12);
   PetscCall(record_pressure_probes());
   if (!flume) PetscFunctionReturn(0);
+  if (rank_ == 0 && paddle_csv_)
+    fprintf(paddle_csv_, "%.6f,%.9g,%.9g,%.6g,%.6g\n", t_, paddle_position(t_), wavemaker_->position(t_),
+            paddle_eta_measured_, paddle_eta_target_);
   if (!gauge_x_.empty()) {
     PetscCall(measure_surface_elevation(comm_, p_, gauge_x_, mps_.d0, gauge_eta_, &layout_));
     if (rank_ == 0 && gauge_csv_) {
@@ -488,7 +534,7 @@ PetscErrorCode Simulation::record_probes() {
   }
   if (rank_ == 0 && runup_csv_) fprintf(runup_csv_, "%.6f,%.6g,%.6g,%.6g\n", t_, sx, sy, r);
   BreakerObservation b;
-  PetscCall(breaker_.observe(comm_, p_, t_, wavemaker_ ? wavemaker_->position(t_) : 0.0, &b));
+  PetscCall(breaker_.observe(comm_, p_, t_, wavemaker_ ? paddle_position(t_) : 0.0, &b));
   if (rank_ == 0 && breaker_csv_)
     fprintf(breaker_csv_, "%.6f,%lld,%.6g,%.6g,%lld,%.6g,%.6g,%lld,%lld\n", t_, (long long)b.covered_air_cells, b.tip_x,
             b.tip_y, (long long)b.pocket_cells, b.pocket_front_x, b.pocket_y, (long long)b.splash_particles,
@@ -645,8 +691,9 @@ PetscErrorCode Simulation::keep_fluid_off_walls() {
   PetscFunctionBeginUser;
   if (case_type_ != "flume" || !wall_reflection_) PetscFunctionReturn(0);
   PetscCall(PetscLogEventBegin(ev_.correct, 0, 0, 0, 0));
-  const double paddle = wavemaker_ ? wavemaker_->position(t_ + dt_) : 0.0;
-  const double paddle_u = wavemaker_ ? wavemaker_->velocity(t_ + dt_) : 0.0;
+  const double paddle = wavemaker_ ? paddle_position(t_ + dt_) : 0.0;
+  const double paddle_u =
+      wavemaker_ ? wavemaker_->velocity(t_ + dt_) + (absorber_ ? absorber_->velocity() : 0.0) : 0.0;
   for (std::size_t i = 0; i < p_.n_owned; ++i) {
     if (!is_fluid(p_.kind[i])) continue;
     if (p_.x[i] < paddle && p_.y[i] < layout_.wall_top) {
@@ -751,7 +798,8 @@ PetscErrorCode Simulation::prepare_output_dir() {
         if (((name.rfind("step_", 0) == 0 || name.rfind("checkpoint_", 0) == 0) && entry.path().extension() == ".h5") ||
             name == "particles.xmf" ||
             name == "summary.json" || name == "step_log.csv" || name == "diagnostic_final.h5" ||
-            name == "runup.csv" || name == "gauges.csv" || name == "breaker.csv" || name == "pressure_probes.csv")
+            name == "runup.csv" || name == "gauges.csv" || name == "breaker.csv" || name == "pressure_probes.csv" ||
+            name == "paddle.csv")
           fs::remove(entry.path(), ec);
       }
     }
@@ -849,6 +897,7 @@ PetscErrorCode Simulation::write_summary() {
     if (gauge_csv_) fflush(gauge_csv_);
     if (breaker_csv_) fflush(breaker_csv_);
     if (pressure_probe_csv_) fflush(pressure_probe_csv_);
+    if (paddle_csv_) fflush(paddle_csv_);
     std::int64_t total = 0;
     for (auto k : by_kind) total += k;
     nlohmann::json j;
@@ -894,6 +943,10 @@ PetscErrorCode Simulation::write_summary() {
       if (be.touchdown) br["jet_touchdown"] = {{"time", be.touchdown_time}, {"x", be.touchdown_x}, {"y", be.touchdown_y}};
       j["breaker"] = br;
       j["wall_reflections"] = reflections;
+      if (absorber_)
+        j["paddle_absorption"] = {{"mode", absorption_.mode}, {"filter_time", absorption_.filter_time},
+                                  {"drift_time", absorption_.drift_time}, {"gauge_offset", absorption_.gauge_offset},
+                                  {"final_correction", absorber_->displacement()}};
       if (wavemaker_) {
         // The theory's numbers, so post-processing compares against exactly what was made.
         j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_}, {"period", wave_.period}};

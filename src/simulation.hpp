@@ -12,6 +12,7 @@
 #include "cases/case_builder.hpp"
 #include "cases/drop_case.hpp"
 #include "cases/flume_case.hpp"
+#include "waves/paddle_absorption.hpp"
 #include "waves/piston_wavemaker.hpp"
 #include "waves/wave_params.hpp"
 #include "core/log_events.hpp"
@@ -95,6 +96,10 @@ class Simulation {
   PetscErrorCode stop_at_extreme(PetscErrorCode code, const std::string &cause,
                                  const std::function<double(std::size_t)> &score, PetscInt step, double t);
   PetscErrorCode move_wavemaker();
+  // Paddle displacement X_target(t) + X_c, X_c as of the last move (needs wavemaker_).
+  double paddle_position(double t);
+  // -paddle_absorption linear: the elevation at the paddle after a step, into the absorber.
+  PetscErrorCode observe_paddle_elevation();
   PetscErrorCode mark_permeable_owned();
   PetscErrorCode record_probes();
   PetscErrorCode record_pressure_probes();
@@ -129,6 +134,11 @@ class Simulation {
   DropParams drop_;
   double wave_height_local_ = 0.0;
   std::unique_ptr<PistonWavemaker> wavemaker_;
+  PaddleAbsorptionParams absorption_;
+  std::unique_ptr<PaddleAbsorber> absorber_;  // only with -paddle_absorption linear
+  std::vector<double> paddle_gauge_x_, paddle_gauge_eta_;
+  double paddle_eta_measured_ = 0.0, paddle_eta_target_ = 0.0;  // at the last observation (m)
+  FILE *paddle_csv_ = nullptr;
   std::vector<double> gauge_x_;
   std::vector<double> gauge_eta_;
   std::vector<double> pressure_probe_xy_;  // x1, y1, x2, y2, ... (m)

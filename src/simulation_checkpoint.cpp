@@ -80,6 +80,9 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
                           "time,covered_air_cells,jet_tip_x,jet_tip_y,pocket_cells,pocket_front_x,pocket_y,"
                           "splash_particles,body_cells\n",
                           &breaker_csv_));
+    if (absorber_)
+      PetscCall(open_series(dir / "paddle.csv", continue_series ? r.paddle_bytes : -1,
+                            "time,X,X_target,eta_measured,eta_target\n", &paddle_csv_));
   }
   if (!pressure_probe_xy_.empty()) {
     std::string header = "time";
@@ -142,6 +145,11 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   max_runup_time_ = r.max_runup_time;
   max_runup_x_ = r.max_runup_x;
   breaker_.restore(r.breaker);
+  if (absorber_) {
+    absorber_->restore({r.paddle_error_filtered, r.paddle_correction, r.paddle_correction_velocity});
+    paddle_eta_measured_ = r.paddle_eta_measured;
+    paddle_eta_target_ = r.paddle_eta_target;
+  }
   wall_reflections_ = rank_ == 0 ? r.wall_reflections : 0;  // a global sum, counted once
   stats_.outputs = static_cast<PetscInt>(r.outputs);
   stats_.ppe_iterations_sum = static_cast<PetscInt>(r.ppe_iterations_sum);
@@ -194,6 +202,13 @@ RunState Simulation::make_run_state() {
   s.max_runup_time = max_runup_time_;
   s.max_runup_x = max_runup_x_;
   s.wavemaker_position = wavemaker_ ? wavemaker_->position(t_) : 0.0;
+  if (absorber_) {
+    s.paddle_error_filtered = absorber_->state().error_filtered;
+    s.paddle_correction = absorber_->state().displacement;
+    s.paddle_correction_velocity = absorber_->state().velocity;
+    s.paddle_eta_measured = paddle_eta_measured_;
+    s.paddle_eta_target = paddle_eta_target_;
+  }
   s.block_owner = decomp_.owner_map();
   s.decomposition = decomp_.stats();
   s.xdmf_steps = xdmf_->steps();
@@ -203,6 +218,7 @@ RunState Simulation::make_run_state() {
     s.gauges_bytes = series_bytes(gauge_csv_);
     s.breaker_bytes = series_bytes(breaker_csv_);
     s.pressure_probes_bytes = series_bytes(pressure_probe_csv_);
+    s.paddle_bytes = series_bytes(paddle_csv_);
   }
   s.breaker = breaker_.events();
   return s;
@@ -216,12 +232,14 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   // Attributes must be written with the same value on every rank: rank 0's clock and file
   // sizes are the ones that count.
   double wall = s.wall_elapsed;
-  std::int64_t bytes[5] = {s.step_log_bytes, s.runup_bytes, s.gauges_bytes, s.breaker_bytes, s.pressure_probes_bytes};
+  std::int64_t bytes[6] = {s.step_log_bytes, s.runup_bytes,           s.gauges_bytes,
+                           s.breaker_bytes,  s.pressure_probes_bytes, s.paddle_bytes};
   PetscCallMPI(MPI_Bcast(&wall, 1, MPI_DOUBLE, 0, comm_));
-  PetscCallMPI(MPI_Bcast(bytes, 5, MPI_INT64_T, 0, comm_));
+  PetscCallMPI(MPI_Bcast(bytes, 6, MPI_INT64_T, 0, comm_));
   PetscCallMPI(MPI_Allreduce(&wall_reflections_, &s.wall_reflections, 1, MPI_INT64_T, MPI_SUM, comm_));
   s.breaker_bytes = bytes[3];
   s.pressure_probes_bytes = bytes[4];
+  s.paddle_bytes = bytes[5];
   s.wall_elapsed = wall;
   s.step_log_bytes = bytes[0];
   s.runup_bytes = bytes[1];

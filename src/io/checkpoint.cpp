@@ -46,6 +46,7 @@ H5State to_h5(const RunState &s) {
             {"gauges_bytes", s.gauges_bytes},
             {"breaker_bytes", s.breaker_bytes},
             {"pressure_probes_bytes", s.pressure_probes_bytes},
+            {"paddle_bytes", s.paddle_bytes},
             {"wall_reflections", s.wall_reflections},
             {"breaker_jet", s.breaker.jet ? 1 : 0},
             {"breaker_touchdown", s.breaker.touchdown ? 1 : 0},
@@ -66,6 +67,11 @@ H5State to_h5(const RunState &s) {
              {"max_runup_time", s.max_runup_time},
              {"max_runup_x", s.max_runup_x},
              {"wavemaker_position", s.wavemaker_position},
+             {"paddle_error_filtered", s.paddle_error_filtered},
+             {"paddle_correction", s.paddle_correction},
+             {"paddle_correction_velocity", s.paddle_correction_velocity},
+             {"paddle_eta_measured", s.paddle_eta_measured},
+             {"paddle_eta_target", s.paddle_eta_target},
              {"breaker_jet_time", s.breaker.jet_time},
              {"breaker_jet_x", s.breaker.jet_x},
              {"breaker_jet_y", s.breaker.jet_y},
@@ -160,6 +166,18 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   PetscCall(lookup(h.reals, "max_runup_time", path, &s.max_runup_time));
   PetscCall(lookup(h.reals, "max_runup_x", path, &s.max_runup_x));
   PetscCall(lookup(h.reals, "wavemaker_position", path, &s.wavemaker_position));
+  // Optional: a checkpoint from before paddle absorption has a paddle without a correction.
+  const auto optional_real = [&h](const char *name, double *value) {
+    const auto it = h.reals.find(name);
+    *value = it != h.reals.end() ? it->second : 0.0;
+  };
+  optional_real("paddle_error_filtered", &s.paddle_error_filtered);
+  optional_real("paddle_correction", &s.paddle_correction);
+  optional_real("paddle_correction_velocity", &s.paddle_correction_velocity);
+  optional_real("paddle_eta_measured", &s.paddle_eta_measured);
+  optional_real("paddle_eta_target", &s.paddle_eta_target);
+  const auto paddle_bytes = h.ints.find("paddle_bytes");
+  s.paddle_bytes = paddle_bytes != h.ints.end() ? paddle_bytes->second : -1;
   PetscCall(lookup(h.reals, "imbalance", path, &s.decomposition.imbalance));
   std::vector<std::int64_t> owner, rb_step, rb_moved, out_n;
   std::vector<double> rb_before, rb_after, out_time;

@@ -39,6 +39,10 @@ struct RunState {
   // The piston displacement X(t) is a pure function of t (piston_wavemaker.hpp); it is
   // stored to check that on restart, not to restore it.
   double wavemaker_position = 0.0;
+  // -paddle_absorption linear: the absorber's whole state (waves/paddle_absorption.hpp);
+  // zeros in checkpoints written without it.
+  double paddle_error_filtered = 0.0, paddle_correction = 0.0, paddle_correction_velocity = 0.0;
+  double paddle_eta_measured = 0.0, paddle_eta_target = 0.0;
   std::vector<int> block_owner;
   MigrationStats decomposition;
   std::vector<XdmfWriter::Step> xdmf_steps;  // the outputs written so far, for particles.xmf
@@ -46,6 +50,7 @@ struct RunState {
   // rows of a later, abandoned continuation.
   std::int64_t step_log_bytes = -1, runup_bytes = -1, gauges_bytes = -1, breaker_bytes = -1;
   std::int64_t pressure_probes_bytes = -1;  // absent from checkpoints written before probes existed
+  std::int64_t paddle_bytes = -1;           // paddle.csv; absent before paddle absorption existed
   BreakerEvents breaker;               // the breaker detector's record so far
   std::int64_t wall_reflections = 0;   // summed over ranks
   std::vector<std::int64_t> rank_rows;  // owned particles per writing rank (set by write)

@@ -144,6 +144,16 @@ double PistonWavemaker::velocity(double t) {
   return rhs(t, position(t));
 }
 
+double PistonWavemaker::target_elevation(double t, double dx) {
+  if (std::isnan(t)) throw std::invalid_argument("wavemaker: time is NaN");
+  switch (theory_) {
+    case WaveTheory::kNone: return 0.0;
+    case WaveTheory::kSolitary: return eta(*solitary_, position(t) + dx, t);
+    case WaveTheory::kCnoidal: return t > 0.0 ? ramp(t) * eta(*cnoidal_, position(t) + dx, t) : 0.0;
+  }
+  return 0.0;
+}
+
 std::pair<double, double> PistonWavemaker::displacement_bounds(double t_end) {
   double lo = 0.0;
   double hi = 0.0;

@@ -46,6 +46,12 @@ class PistonWavemaker {
   double position(double t);
   double velocity(double t);
 
+  // Elevation of the wave this paddle is meant to make (m above still water), at distance dx
+  // (m) in front of its target position X(t): what an absorbing paddle compares its measured
+  // elevation with. none: 0 (still water); cnoidal: r(t) eta(X(t) + dx, t), with the ramp the
+  // paddle's motion uses; solitary: eta(X(t) + dx, t). Non-const like position().
+  double target_elevation(double t, double dx = 0.0);
+
   // Net paddle displacement per period of the unramped cnoidal motion (m), measured over ten
   // periods of the same RK4 integration; 0 for the other theories. With theta = x/L - t/T the
   // phase seen by the paddle, the paddle equation becomes dX/dtheta = -L eta(theta) / h, so the

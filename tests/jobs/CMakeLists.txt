@@ -19,3 +19,8 @@ set_tests_properties(ensemble_table_reports_values_spread_and_margins PROPERTIES
 add_test(NAME breaker_report_picks_breaker_time_snapshot_and_draws
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/breaker_report_check.py)
 set_tests_properties(breaker_report_picks_breaker_time_snapshot_and_draws PROPERTIES TIMEOUT 120 LABELS jobs)
+
+# The two-gauge separation of incident and reflected waves on synthetic sines (no solver run).
+add_test(NAME reflection_separation_recovers_known_amplitudes
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reflection_check.py)
+set_tests_properties(reflection_separation_recovers_known_amplitudes PROPERTIES TIMEOUT 60 LABELS jobs)

@@ -1,0 +1,126 @@
+// Active absorption at the paddle: the correction law, its filter and drift term on synthetic
+// elevation series, and the target elevation the paddle compares with.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "waves/cnoidal_wave.hpp"
+#include "waves/paddle_absorption.hpp"
+#include "waves/piston_wavemaker.hpp"
+#include "waves/solitary_wave.hpp"
+
+namespace mpsflume {
+namespace {
+
+constexpr double kG = 9.81;
+constexpr double kH = 0.25;
+
+TEST(PaddleAbsorption, NoCorrectionWhenTheMeasuredElevationIsTheTarget) {
+  PaddleAbsorber a(kG, kH, 0.05, 10.0);
+  for (int n = 0; n < 1000; ++n) {
+    a.observe(0.0, 1e-3);
+    a.advance(1e-3);
+  }
+  EXPECT_EQ(a.displacement(), 0.0);
+  EXPECT_EQ(a.velocity(), 0.0);
+  EXPECT_EQ(a.correction_velocity(), 0.0);
+}
+
+// A wave travelling towards the paddle (in -x) with elevation e > 0 carries u = -sqrt(g/h) e:
+// the paddle must move back (u < 0) with it, by exactly the shallow-water speed.
+TEST(PaddleAbsorption, AWaveAboveTheTargetPullsThePaddleBackAtTheShallowWaterSpeed) {
+  EXPECT_DOUBLE_EQ(absorption_velocity(kG, kH, 0.01), -std::sqrt(kG / kH) * 0.01);
+  EXPECT_DOUBLE_EQ(absorption_velocity(kG, kH, -0.02), std::sqrt(kG / kH) * 0.02);
+  PaddleAbsorber a(kG, kH, 0.0, 0.0);  // no filter, no drift term: X_c is the plain integral
+  a.observe(0.01, 1e-3);
+  a.advance(2e-3);
+  EXPECT_DOUBLE_EQ(a.velocity(), -std::sqrt(kG / kH) * 0.01);
+  EXPECT_DOUBLE_EQ(a.displacement(), -std::sqrt(kG / kH) * 0.01 * 2e-3);
+}
+
+// Backward Euler of y' = (1 - y) / tau from 0 gives exactly y_n = 1 - (1 + dt/tau)^-n, and
+// that tends to 1 - exp(-t/tau) with an error below (dt/tau) for any n.
+TEST(PaddleAbsorption, TheFilterFollowsAStepAsTheBackwardEulerLag) {
+  const double tau = 0.05, dt = 1e-3;
+  PaddleAbsorber a(kG, kH, tau, 0.0);
+  for (int n = 1; n <= 200; ++n) {
+    a.observe(1.0, dt);
+    const double exact_discrete = 1.0 - std::pow(1.0 + dt / tau, -n);
+    // 1e-13: 200 rounded recurrences against one pow.
+    EXPECT_NEAR(-a.correction_velocity() / std::sqrt(kG / kH), exact_discrete, 1e-13) << n;
+    EXPECT_NEAR(exact_discrete, 1.0 - std::exp(-n * dt / tau), dt / tau) << n;
+  }
+}
+
+TEST(PaddleAbsorption, ADryGaugeLeavesTheFilterAsItWas) {
+  PaddleAbsorber a(kG, kH, 0.05, 10.0);
+  a.observe(0.01, 1e-3);
+  const double before = a.correction_velocity();
+  a.observe(std::numeric_limits<double>::quiet_NaN(), 1e-3);
+  EXPECT_EQ(a.correction_velocity(), before);
+}
+
+// With no error left, the restoring term returns X_c to the target path as
+// X0 (1 + dt/tau_d)^-n, i.e. exp(-t/tau_d) to within dt/tau_d, monotonically.
+TEST(PaddleAbsorption, TheDriftTermReturnsTheCorrectionToTheTargetPath) {
+  const double tau_d = 10.0, dt = 0.01, x0 = 0.05;
+  PaddleAbsorber a(kG, kH, 0.05, tau_d);
+  a.restore({0.0, x0, 0.0});
+  double previous = x0;
+  for (int n = 1; n <= 3000; ++n) {
+    a.advance(dt);
+    EXPECT_NEAR(a.displacement(), x0 * std::pow(1.0 + dt / tau_d, -n), 1e-15) << n;
+    EXPECT_LT(a.displacement(), previous);
+    EXPECT_GT(a.displacement(), 0.0);
+    previous = a.displacement();
+  }
+  // t = 30 s = 3 tau_d. n ln(1 + a) differs from n a (a = dt/tau_d) by n a^2 / 2 = 1.5e-3.
+  EXPECT_NEAR(a.displacement() / x0, std::exp(-3.0), 2e-3 * std::exp(-3.0));
+  // The velocity the paddle is given is the displacement's change over the step.
+  EXPECT_NEAR(a.velocity(), -a.displacement() / tau_d, 1e-15);
+}
+
+// The loop of docs/theory.md: at the face a right-going wave a and a left-going wave b give
+// eta = a + b and u = sqrt(g/h) (a - b). A paddle moving at U_target + U_c makes
+// a = eta_target + U_c / sqrt(g/h) + b, so it measures eta = eta_target + U_c / sqrt(g/h) + 2 b.
+// Closing the loop with the filtered law must converge to U_c = -sqrt(g/h) b, where a =
+// eta_target: nothing of b is sent back.
+TEST(PaddleAbsorption, TheClosedLoopSendsNothingOfAnIncomingWaveBack) {
+  const double c_over_h = std::sqrt(kG / kH), b = 0.004, target = 0.01, dt = 1e-3;
+  PaddleAbsorber a(kG, kH, 0.05, 0.0);
+  for (int n = 0; n < 5000; ++n) {
+    const double measured = target + a.correction_velocity() / c_over_h + 2.0 * b;
+    a.observe(measured - target, dt);
+  }
+  const double reflected = target + a.correction_velocity() / c_over_h + b - target;  // a - eta_target
+  EXPECT_NEAR(a.correction_velocity(), -c_over_h * b, 1e-12);
+  EXPECT_NEAR(reflected, 0.0, 1e-12);
+}
+
+TEST(PaddleAbsorption, TargetElevationIsZeroForStillWater) {
+  PistonWavemaker w(WaveTheory::kNone, 0.0, 1.5, kH, kG);
+  EXPECT_EQ(w.target_elevation(0.7), 0.0);
+  EXPECT_EQ(w.target_elevation(3.0, 0.02), 0.0);
+}
+
+TEST(PaddleAbsorption, TargetElevationIsTheTheorysWaveAtTheMovingPaddle) {
+  PistonWavemaker sol(WaveTheory::kSolitary, 0.05, 0.0, kH, kG);
+  const SolitaryWave sw = make_solitary_wave(0.05, kH, kG);
+  for (double t : {0.2, 0.8, 1.5}) {
+    const double x = paddle_position(sw, t);
+    EXPECT_DOUBLE_EQ(sol.target_elevation(t), eta(sw, x, t));
+    EXPECT_DOUBLE_EQ(sol.target_elevation(t, 0.03), eta(sw, x + 0.03, t));
+  }
+  // Cnoidal with a ramp of 2 periods: r = (1 - cos(pi t / 2T)) / 2 is exactly 1/2 at t = T.
+  const double T = 1.5;
+  PistonWavemaker cn(WaveTheory::kCnoidal, 0.02, T, kH, kG, 2.0);
+  const CnoidalWave& cw = *cn.cnoidal_wave();
+  EXPECT_EQ(cn.target_elevation(0.0), 0.0);
+  EXPECT_NEAR(cn.target_elevation(T), 0.5 * eta(cw, cn.position(T), T), 1e-15);
+  EXPECT_DOUBLE_EQ(cn.target_elevation(3.4 * T), eta(cw, cn.position(3.4 * T), 3.4 * T));
+}
+
+}  // namespace
+}  // namespace mpsflume
