@@ -163,10 +163,10 @@ PetscErrorCode Simulation::initialize() {
       if (!wavemaker_)
         wavemaker_ = std::make_unique<PistonWavemaker>(WaveTheory::kNone, 0.0, wave_.period, layout_.depth, mps_.gravity);
       absorber_ = std::make_unique<PaddleAbsorber>(mps_.gravity, layout_.depth, absorption_.filter_time,
-                                                   absorption_.drift_time);
+                                                   absorption_.mean_time, absorption_.drift_time);
       paddle_gauge_x_.assign(1, 0.0);
-      PetscCall(PetscPrintf(comm_, "  paddle absorption: linear, gauge %.2f d0 in front of the face, filter %.3f s, drift time %.1f s\n",
-                            absorption_.gauge_offset, absorption_.filter_time, absorption_.drift_time));
+      PetscCall(PetscPrintf(comm_, "  paddle absorption: linear, gauge %.2f d0 in front of the face, filter %.3f s, mean %.2f s, drift %.1f s\n",
+                            absorption_.gauge_offset, absorption_.filter_time, absorption_.mean_time, absorption_.drift_time));
     }
   } else if (case_type_ == "drop") {
     PetscCall(build_drop_case(comm_, drop_, mps_, p_, geometry_));
@@ -945,6 +945,7 @@ PetscErrorCode Simulation::write_summary() {
       j["wall_reflections"] = reflections;
       if (absorber_)
         j["paddle_absorption"] = {{"mode", absorption_.mode}, {"filter_time", absorption_.filter_time},
+                                  {"mean_time", absorption_.mean_time},
                                   {"drift_time", absorption_.drift_time}, {"gauge_offset", absorption_.gauge_offset},
                                   {"final_correction", absorber_->displacement()}};
       if (wavemaker_) {

@@ -146,7 +146,7 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   max_runup_x_ = r.max_runup_x;
   breaker_.restore(r.breaker);
   if (absorber_) {
-    absorber_->restore({r.paddle_error_filtered, r.paddle_correction, r.paddle_correction_velocity});
+    absorber_->restore({r.paddle_error_filtered, r.paddle_error_mean, r.paddle_correction, r.paddle_correction_velocity});
     paddle_eta_measured_ = r.paddle_eta_measured;
     paddle_eta_target_ = r.paddle_eta_target;
   }
@@ -204,6 +204,7 @@ RunState Simulation::make_run_state() {
   s.wavemaker_position = wavemaker_ ? wavemaker_->position(t_) : 0.0;
   if (absorber_) {
     s.paddle_error_filtered = absorber_->state().error_filtered;
+    s.paddle_error_mean = absorber_->state().error_mean;
     s.paddle_correction = absorber_->state().displacement;
     s.paddle_correction_velocity = absorber_->state().velocity;
     s.paddle_eta_measured = paddle_eta_measured_;

@@ -68,6 +68,7 @@ H5State to_h5(const RunState &s) {
              {"max_runup_x", s.max_runup_x},
              {"wavemaker_position", s.wavemaker_position},
              {"paddle_error_filtered", s.paddle_error_filtered},
+             {"paddle_error_mean", s.paddle_error_mean},
              {"paddle_correction", s.paddle_correction},
              {"paddle_correction_velocity", s.paddle_correction_velocity},
              {"paddle_eta_measured", s.paddle_eta_measured},
@@ -172,6 +173,7 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
     *value = it != h.reals.end() ? it->second : 0.0;
   };
   optional_real("paddle_error_filtered", &s.paddle_error_filtered);
+  optional_real("paddle_error_mean", &s.paddle_error_mean);
   optional_real("paddle_correction", &s.paddle_correction);
   optional_real("paddle_correction_velocity", &s.paddle_correction_velocity);
   optional_real("paddle_eta_measured", &s.paddle_eta_measured);

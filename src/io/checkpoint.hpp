@@ -41,7 +41,7 @@ struct RunState {
   double wavemaker_position = 0.0;
   // -paddle_absorption linear: the absorber's whole state (waves/paddle_absorption.hpp);
   // zeros in checkpoints written without it.
-  double paddle_error_filtered = 0.0, paddle_correction = 0.0, paddle_correction_velocity = 0.0;
+  double paddle_error_filtered = 0.0, paddle_error_mean = 0.0, paddle_correction = 0.0, paddle_correction_velocity = 0.0;
   double paddle_eta_measured = 0.0, paddle_eta_target = 0.0;
   std::vector<int> block_owner;
   MigrationStats decomposition;

@@ -6,8 +6,11 @@
 // reflected again. Shallow-water linear theory (Schaffer & Klopman 2000 in its simplest,
 // frequency-independent form; docs/theory.md, "Active absorption at the paddle", derives it):
 //     U_c = -sqrt(g / h) e_f,
-// e_f the low-passed elevation error eta_measured - eta_target,
-//     de_f/dt = (e - e_f) / tau_f              (tau_f = filter_time; 0: no filter),
+// e_f the band-passed elevation error e = eta_measured - eta_target: its slow mean m is taken
+// off (the MPS surface near a wall reads a few mm high, a bias the paddle must not chase) and
+// the rest is low-passed against the step-to-step noise of the particle surface,
+//     dm/dt   = (e - m) / tau_m                (tau_m = mean_time; 0: m = 0),
+//     de_f/dt = (e - m - e_f) / tau_f          (tau_f = filter_time; 0: no filter),
 // and the displacement held near the target stroke by a weak restoring term,
 //     dX_c/dt = U_c - X_c / tau_d              (tau_d = drift_time; 0: none).
 // Both equations are advanced with the implicit (backward) Euler step, which is stable and
@@ -26,7 +29,8 @@ enum class PaddleAbsorption { kNone, kLinear };
 
 struct PaddleAbsorptionParams {
   std::string mode = "none";   // none, linear
-  double filter_time = 0.05;   // tau_f (s)
+  double filter_time = 0.03;   // tau_f (s)
+  double mean_time = 3.0;      // tau_m (s)
   double drift_time = 10.0;    // tau_d (s)
   double gauge_offset = 2.0;   // distance of the elevation gauge in front of the paddle face (d0)
 };
@@ -43,13 +47,14 @@ double low_pass_step(double y, double input, double dt, double tau);
 
 struct PaddleAbsorberState {
   double error_filtered = 0.0;  // e_f (m)
+  double error_mean = 0.0;      // m (m)
   double displacement = 0.0;    // X_c (m)
   double velocity = 0.0;        // dX_c/dt over the last advance (m/s)
 };
 
 class PaddleAbsorber {
  public:
-  PaddleAbsorber(double g, double h, double filter_time, double drift_time);
+  PaddleAbsorber(double g, double h, double filter_time, double mean_time, double drift_time);
 
   // A new elevation error e (m) measured dt (s) after the previous one. A non-finite e (a dry
   // gauge) leaves the filter as it was: the paddle keeps its last correction velocity.
@@ -64,7 +69,7 @@ class PaddleAbsorber {
   void restore(const PaddleAbsorberState &s) { s_ = s; }
 
  private:
-  double g_, h_, filter_time_, drift_time_;
+  double g_, h_, filter_time_, mean_time_, drift_time_;
   PaddleAbsorberState s_;
 };
 

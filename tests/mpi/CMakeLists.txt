@@ -41,6 +41,7 @@ mpsflume_restart_test(sigusr1_checkpoints_exits_75_and_restart_is_identical sign
 mpsflume_restart_test(wall_clock_checkpoints_restart_identically wall 2)
 mpsflume_restart_test(sigterm_checkpoints_and_reports_status sigterm 2)
 mpsflume_restart_test(flume_restart_is_bitwise_identical_on_2_ranks flume 2)
+mpsflume_restart_test(absorbing_paddle_restart_is_bitwise_identical_on_2_ranks absorb 2)
 mpsflume_restart_test(pressure_probes_restart_identically_on_2_ranks probes 2)
 
 # Particle files written on 3 ranks read back on 1 and on 2 (hdf5_roundtrip_mpi.cpp).

@@ -28,6 +28,9 @@ Modes (each a CTest of its own):
           runup, breaker detection, wall reflection), coarse: its probe series
           (gauges.csv, runup.csv, breaker.csv) and the breaker record and wall-reflection
           count in summary.json must also equal the uninterrupted run's.
+  absorb  as `flume`, on the absorbing paddle's solitary case (-paddle_absorption linear):
+          paddle.csv too must equal the uninterrupted run's, which holds only if the
+          absorber's filter state and correction displacement come back from the checkpoint.
   probes  as `same`, with pressure probes (-pressure_probe) in the water column, on the
           floor ahead of the column (dry until the surge arrives, NaN until then) and in
           the air above the tank (NaN throughout), sampled every step: pressure_probes.csv of
@@ -54,7 +57,7 @@ from mpi_check import ROOT, argument_parser  # noqa: E402  (puts jobs/post on th
 from mpsflume_read import FIELDS, read_snapshot, snapshot_files  # noqa: E402
 
 ap = argument_parser(__doc__)
-ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "wall", "sigterm", "flume", "reuse", "probes"])
+ap.add_argument("--mode", required=True, choices=["same", "ranks", "signal", "wall", "sigterm", "flume", "absorb", "reuse", "probes"])
 ap.add_argument("--np", type=int, default=2)
 ap.add_argument("--np-restart", type=int, default=3)
 args = ap.parse_args()
@@ -80,6 +83,11 @@ if args.mode == "flume":
     COMMON = ["-options_file_yaml", os.path.join(ROOT, "input", "slope_permeable.yaml"), "-d0", str(D0),
               "-end_time", "100", "-output_interval", "0.02", "-probe_interval", "0.005", "-balance_interval", "5",
               "-balance_threshold", "1.01", "-log_interval", "20", "-wave_ramp_periods", "0.1"]
+if args.mode == "absorb":
+    D0 = 0.01
+    COMMON = ["-options_file_yaml", os.path.join(ROOT, "input", "paddle_absorption_solitary.yaml"), "-d0", str(D0),
+              "-end_time", "100", "-output_interval", "0.02", "-probe_interval", "0.005", "-balance_interval", "5",
+              "-balance_threshold", "1.01", "-log_interval", "20"]
 failures = []
 
 
@@ -263,7 +271,7 @@ elif args.mode == "wall":
     run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
     compare_exact(final(ref), final(out), "restart from %s" % names[0])
     compare_records(ref, out)
-elif args.mode == "flume":
+elif args.mode in ("flume", "absorb"):
     ref = fresh("uninterrupted")
     run(args.np, ref, ["-max_steps", 2 * STEPS])
     out = fresh("checkpointed")
@@ -273,7 +281,7 @@ elif args.mode == "flume":
     run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
     compare_exact(final(ref), final(out), "flume restart from %s on %d rank(s)" % (names[0], args.np))
     compare_records(ref, out)
-    for name in ("gauges.csv", "runup.csv", "breaker.csv"):
+    for name in ("gauges.csv", "runup.csv", "breaker.csv") + (("paddle.csv",) if args.mode == "absorb" else ()):
         with open(os.path.join(ref, name)) as f, open(os.path.join(out, name)) as g:
             check(f.read() == g.read(), "%s equal to the uninterrupted run's" % name)
     with open(os.path.join(ref, "summary.json")) as f, open(os.path.join(out, "summary.json")) as g:

@@ -18,7 +18,7 @@ constexpr double kG = 9.81;
 constexpr double kH = 0.25;
 
 TEST(PaddleAbsorption, NoCorrectionWhenTheMeasuredElevationIsTheTarget) {
-  PaddleAbsorber a(kG, kH, 0.05, 10.0);
+  PaddleAbsorber a(kG, kH, 0.05, 3.0, 10.0);
   for (int n = 0; n < 1000; ++n) {
     a.observe(0.0, 1e-3);
     a.advance(1e-3);
@@ -33,7 +33,7 @@ TEST(PaddleAbsorption, NoCorrectionWhenTheMeasuredElevationIsTheTarget) {
 TEST(PaddleAbsorption, AWaveAboveTheTargetPullsThePaddleBackAtTheShallowWaterSpeed) {
   EXPECT_DOUBLE_EQ(absorption_velocity(kG, kH, 0.01), -std::sqrt(kG / kH) * 0.01);
   EXPECT_DOUBLE_EQ(absorption_velocity(kG, kH, -0.02), std::sqrt(kG / kH) * 0.02);
-  PaddleAbsorber a(kG, kH, 0.0, 0.0);  // no filter, no drift term: X_c is the plain integral
+  PaddleAbsorber a(kG, kH, 0.0, 0.0, 0.0);  // no filter, no drift term: X_c is the plain integral
   a.observe(0.01, 1e-3);
   a.advance(2e-3);
   EXPECT_DOUBLE_EQ(a.velocity(), -std::sqrt(kG / kH) * 0.01);
@@ -44,7 +44,7 @@ TEST(PaddleAbsorption, AWaveAboveTheTargetPullsThePaddleBackAtTheShallowWaterSpe
 // that tends to 1 - exp(-t/tau) with an error below (dt/tau) for any n.
 TEST(PaddleAbsorption, TheFilterFollowsAStepAsTheBackwardEulerLag) {
   const double tau = 0.05, dt = 1e-3;
-  PaddleAbsorber a(kG, kH, tau, 0.0);
+  PaddleAbsorber a(kG, kH, tau, 0.0, 0.0);
   for (int n = 1; n <= 200; ++n) {
     a.observe(1.0, dt);
     const double exact_discrete = 1.0 - std::pow(1.0 + dt / tau, -n);
@@ -54,8 +54,22 @@ TEST(PaddleAbsorption, TheFilterFollowsAStepAsTheBackwardEulerLag) {
   }
 }
 
+// A constant bias B of the measured surface: the mean filter takes it off as B exp(-t/tau_m)
+// (backward Euler: B (1 + dt/tau_m)^-n exactly, without the low-pass), so the correction
+// velocity it causes decays instead of driving the paddle away at sqrt(g/h) B for ever.
+TEST(PaddleAbsorption, TheMeanFilterTakesAConstantBiasOff) {
+  const double bias = 0.005, dt = 1e-3, tau_m = 3.0;
+  PaddleAbsorber a(kG, kH, 0.0, tau_m, 0.0);
+  for (int n = 1; n <= 9000; ++n) {
+    a.observe(bias, dt);
+    // 1e-15 m: 9000 rounded recurrences of a value ~5e-3.
+    ASSERT_NEAR(a.state().error_filtered, bias * std::pow(1.0 + dt / tau_m, -n), 1e-15) << n;
+  }
+  EXPECT_LT(std::fabs(a.correction_velocity()), 0.06 * std::sqrt(kG / kH) * bias);  // e^-3 = 0.050
+}
+
 TEST(PaddleAbsorption, ADryGaugeLeavesTheFilterAsItWas) {
-  PaddleAbsorber a(kG, kH, 0.05, 10.0);
+  PaddleAbsorber a(kG, kH, 0.05, 3.0, 10.0);
   a.observe(0.01, 1e-3);
   const double before = a.correction_velocity();
   a.observe(std::numeric_limits<double>::quiet_NaN(), 1e-3);
@@ -66,8 +80,8 @@ TEST(PaddleAbsorption, ADryGaugeLeavesTheFilterAsItWas) {
 // X0 (1 + dt/tau_d)^-n, i.e. exp(-t/tau_d) to within dt/tau_d, monotonically.
 TEST(PaddleAbsorption, TheDriftTermReturnsTheCorrectionToTheTargetPath) {
   const double tau_d = 10.0, dt = 0.01, x0 = 0.05;
-  PaddleAbsorber a(kG, kH, 0.05, tau_d);
-  a.restore({0.0, x0, 0.0});
+  PaddleAbsorber a(kG, kH, 0.05, 3.0, tau_d);
+  a.restore({0.0, 0.0, x0, 0.0});
   double previous = x0;
   for (int n = 1; n <= 3000; ++n) {
     a.advance(dt);
@@ -89,7 +103,7 @@ TEST(PaddleAbsorption, TheDriftTermReturnsTheCorrectionToTheTargetPath) {
 // eta_target: nothing of b is sent back.
 TEST(PaddleAbsorption, TheClosedLoopSendsNothingOfAnIncomingWaveBack) {
   const double c_over_h = std::sqrt(kG / kH), b = 0.004, target = 0.01, dt = 1e-3;
-  PaddleAbsorber a(kG, kH, 0.05, 0.0);
+  PaddleAbsorber a(kG, kH, 0.05, 0.0, 0.0);
   for (int n = 0; n < 5000; ++n) {
     const double measured = target + a.correction_velocity() / c_over_h + 2.0 * b;
     a.observe(measured - target, dt);

@@ -19,6 +19,7 @@ mpsflume_validation(slope_runup_is_smaller_on_the_permeable_slope slope_runup_ch
 set_tests_properties(slope_runup_is_smaller_on_the_permeable_slope PROPERTIES PROCESSORS 2)
 mpsflume_validation(failing_runs_stop_clearly_and_keep_earlier_output run_failure_check.py 2 600)
 mpsflume_validation(elliptical_drop_follows_the_exact_solution drop_check.py 1 300)
+mpsflume_validation(absorbing_paddle_lets_a_returning_wave_out paddle_absorption_check.py 1 600)
 
 # A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4
 # at a time on the 2 cores it reserves; the seed (MPSFLUME_FUZZ_SEED) is printed.
