@@ -84,9 +84,11 @@ if args.mode == "flume":
               "-end_time", "100", "-output_interval", "0.02", "-probe_interval", "0.005", "-balance_interval", "5",
               "-balance_threshold", "1.01", "-log_interval", "20", "-wave_ramp_periods", "0.1"]
 if args.mode == "absorb":
-    D0 = 0.01
+    # 5 particles over the depth: coarse, but the wave is being made and its measured
+    # elevation already differs from the target, so the absorber's state is exercised.
+    D0 = 0.02
     COMMON = ["-options_file_yaml", os.path.join(ROOT, "input", "paddle_absorption_solitary.yaml"), "-d0", str(D0),
-              "-end_time", "100", "-output_interval", "0.02", "-probe_interval", "0.005", "-balance_interval", "5",
+              "-end_time", "100", "-output_interval", "0.05", "-probe_interval", "0.005", "-balance_interval", "5",
               "-balance_threshold", "1.01", "-log_interval", "20"]
 failures = []
 
