@@ -463,7 +463,13 @@ PetscErrorCode Simulation::move_wavemaker() {
   if (absorber_) {
     const double before = paddle_position(t_);
     absorber_->advance(dt_);
-    dx = paddle_position(t_ + dt_) - before;
+    const double after = paddle_position(t_ + dt_);
+    // Every rank has the same paddle position, so every rank stops here together.
+    PetscCheck(after > -flume_.paddle_clearance, comm_, PETSC_ERR_ARG_OUTOFRANGE,
+               "The absorbing paddle has moved back to x = %g m at t = %g s, beyond -flume_paddle_clearance %g m "
+               "(its correction is %g m): give it more room behind, or a shorter -paddle_absorption_drift_time",
+               after, t_ + dt_, flume_.paddle_clearance, absorber_->displacement());
+    dx = after - before;
     u = wavemaker_->velocity(t_ + dt_) + absorber_->velocity();
   } else {
     dx = wavemaker_->position(t_ + dt_) - wavemaker_->position(t_);

@@ -11,7 +11,8 @@ side by side, to 30 s (20 periods):
 
 From each run's gauges.csv it reports
 - the wave height near the paddle (x = 0.25 m): per period, the crest-to-trough height of
-  that period, against the target H; and its mean over the last three periods;
+  that period against the target H, and the first-harmonic amplitude against first-order
+  cnoidal theory's (scipy's ellipj); and their means over the last three periods;
 - the incident and reflected amplitudes and K_r at the paddle's side of the channel from
   the gauges at 0.5 and 1.0 m (a quarter wavelength apart; jobs/post/reflection.py, Goda &
   Suzuki 1976), over periods 2-6 after the ramp and over the last five periods;
@@ -43,15 +44,31 @@ def read_csv(path):
 
 
 def heights_per_period(t, e, T, t0):
-    """Crest-to-trough height in each whole period from t0 on: (period mid-times, heights)."""
-    mids, hs = [], []
+    """Per whole period from t0 on: (mid-times, crest-to-trough heights, first-harmonic
+    amplitudes 2 |mean(e exp(-i w t))|). The first harmonic is the wave's own frequency; the
+    particle surface's noise, spread over all frequencies, adds little to it, where it adds
+    its extremes to the crest-to-trough height."""
+    mids, hs, a1 = [], [], []
+    w = 2 * math.pi / T
     n = int(math.floor((t[-1] - t0) / T + 1e-9))
     for k in range(n):
         s = (t >= t0 + k * T) & (t < t0 + (k + 1) * T) & np.isfinite(e)
         if s.sum() > 5:
             mids.append(t0 + (k + 0.5) * T)
             hs.append(float(np.max(e[s]) - np.min(e[s])))
-    return np.array(mids), np.array(hs)
+            a1.append(float(2 * abs(np.mean((e[s] - np.mean(e[s])) * np.exp(-1j * w * t[s])))))
+    return np.array(mids), np.array(hs), np.array(a1)
+
+
+def cnoidal_first_harmonic(theory, T, n=2000):
+    """First-harmonic amplitude of first-order cnoidal theory, eta = eta_t + H cn^2(2 K theta | m)."""
+    from scipy.special import ellipj, ellipk
+    m = theory["m"]
+    H = theory["crest_elevation"] - theory["trough_elevation"]
+    theta = np.arange(n) / n
+    cn = ellipj(2 * ellipk(m) * theta, m)[1]
+    eta = theory["trough_elevation"] + H * cn ** 2
+    return float(2 * abs(np.mean(eta * np.exp(-2j * math.pi * theta))))
 
 
 def main():
@@ -91,10 +108,12 @@ def main():
         # Mean level over the whole run taken off: the gauges read the top particle + d0/2,
         # a few mm high at this spacing (docs/validation.md, cnoidal section).
         near = col[0.25] - np.nanmean(col[0.25])
-        mids, hs = heights_per_period(t, near, T, ramp * T)
+        mids, hs, a1 = heights_per_period(t, near, T, ramp * T)
+        a1_theory = cnoidal_first_harmonic(summ["wave"]["theory"], T)
         r = {"H": H, "T": T, "wall_time": summ["wall_time"], "steps": summ["steps"], "d0": summ["d0"],
-             "period_mid": mids.tolist(), "height_near_paddle": (hs / H).tolist(),
-             "height_last3": float(np.mean(hs[-3:]) / H)}
+             "a1_theory": a1_theory, "period_mid": mids.tolist(), "height_near_paddle": (hs / H).tolist(),
+             "harmonic_near_paddle": (a1 / a1_theory).tolist(),
+             "height_last3": float(np.mean(hs[-3:]) / H), "harmonic_last3": float(np.mean(a1[-3:]) / a1_theory)}
         for name, (a, b) in {"early": ((ramp + 2) * T, (ramp + 6) * T), "late": (t[-1] - 5 * T, t[-1])}.items():
             s = (t >= a) & (t <= b) & np.isfinite(col[0.5]) & np.isfinite(col[1.0])
             sep = rf.separate(t[s], col[0.5][s], col[1.0][s], 0.5, 1.0, h, period=T)
@@ -107,11 +126,15 @@ def main():
             r["paddle"] = pd
         r["t"], r["near"] = t, near
         res[m] = r
-        print("%-6s H near the paddle / H: last 3 periods %.3f;  K_r early %.3f (a_I %.4f, a_R %.4f), late %.3f "
-              "(a_I %.4f, a_R %.4f);  %d steps in %.0f s" % (
-                  m, r["height_last3"], r["early"]["kr"], r["early"]["a_incident"], r["early"]["a_reflected"],
-                  r["late"]["kr"], r["late"]["a_incident"], r["late"]["a_reflected"], r["steps"], r["wall_time"]))
-        print("       per period: " + " ".join("%.2f" % v for v in r["height_near_paddle"]))
+        print("%-6s at x = 0.25 m, last 3 periods: crest-to-trough / H %.3f, first harmonic / theory's (%.4f m) %.3f"
+              % (m, r["height_last3"], a1_theory, r["harmonic_last3"]))
+        print("       K_r early %.3f (a_I %.4f, a_R %.4f), late %.3f (a_I %.4f, a_R %.4f); a_I late / theory's %.3f;"
+              "  %d steps in %.0f s" % (
+                  r["early"]["kr"], r["early"]["a_incident"], r["early"]["a_reflected"], r["late"]["kr"],
+                  r["late"]["a_incident"], r["late"]["a_reflected"], r["late"]["a_incident"] / a1_theory, r["steps"],
+                  r["wall_time"]))
+        print("       per period, crest-to-trough / H: " + " ".join("%.2f" % v for v in r["height_near_paddle"]))
+        print("       per period, first harmonic / theory's: " + " ".join("%.2f" % v for v in r["harmonic_near_paddle"]))
     lin = res["linear"]
     print("linear: X - X_target from %.4f to %.4f m, %.4f m at the end" % (
         lin["correction_min"], lin["correction_max"], lin["correction_final"]))
@@ -127,11 +150,13 @@ def main():
     for m, style in zip(MODES, ("-", "-")):
         r = res[m]
         ax[0].plot(r["t"], r["near"] * 100, style, lw=0.7, label="-paddle_absorption %s" % m)
-        ax[1].plot(r["period_mid"], r["height_near_paddle"], "o-", label=m)
+        line, = ax[1].plot(r["period_mid"], r["harmonic_near_paddle"], "o-", label="%s: first harmonic / theory's" % m)
+        ax[1].plot(r["period_mid"], r["height_near_paddle"], "x:", color=line.get_color(),
+                   label="%s: crest to trough / H" % m)
     ax[0].set_ylabel("eta at x = 0.25 m (cm)")
     ax[0].legend(loc="upper left")
     ax[1].axhspan(0.9, 1.1, color="0.9", label="target +-10 %")
-    ax[1].set_ylabel("height per period / H")
+    ax[1].set_ylabel("x = 0.25 m, per period")
     ax[1].legend(loc="upper left")
     pd = lin["paddle"]
     ax[2].plot(pd[:, 0], pd[:, 2] * 100, lw=0.8, label="X_target")
