@@ -46,6 +46,7 @@ H5State to_h5(const RunState &s) {
             {"gauges_bytes", s.gauges_bytes},
             {"breaker_bytes", s.breaker_bytes},
             {"pressure_probes_bytes", s.pressure_probes_bytes},
+            {"paddle_bytes", s.paddle_bytes},
             {"wall_reflections", s.wall_reflections},
             {"escaped_removed", s.escaped.removed},
             {"overtopping_particles", s.overtopping.particles},
@@ -70,6 +71,12 @@ H5State to_h5(const RunState &s) {
              {"max_runup_time", s.max_runup_time},
              {"max_runup_x", s.max_runup_x},
              {"wavemaker_position", s.wavemaker_position},
+             {"paddle_error_filtered", s.paddle_error_filtered},
+             {"paddle_error_mean", s.paddle_error_mean},
+             {"paddle_correction", s.paddle_correction},
+             {"paddle_correction_velocity", s.paddle_correction_velocity},
+             {"paddle_eta_measured", s.paddle_eta_measured},
+             {"paddle_eta_target", s.paddle_eta_target},
              {"breaker_jet_time", s.breaker.jet_time},
              {"breaker_jet_x", s.breaker.jet_x},
              {"breaker_jet_y", s.breaker.jet_y},
@@ -140,7 +147,8 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   const auto probes = h.ints.find("pressure_probes_bytes");
   s.pressure_probes_bytes = probes != h.ints.end() ? probes->second : -1;
   PetscCall(lookup(h.ints, "wall_reflections", path, &s.wall_reflections));
-  // Optional: a checkpoint from before escaped water and overtopping had none to continue.
+  // Optional: a checkpoint from before escaped water, overtopping or paddle absorption had none
+  // to continue (the paddle then has no correction).
   const auto optional_int = [&h](const char *name, std::int64_t fallback) {
     const auto it = h.ints.find(name);
     return it != h.ints.end() ? it->second : fallback;
@@ -202,6 +210,14 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   PetscCall(lookup(h.reals, "max_runup_time", path, &s.max_runup_time));
   PetscCall(lookup(h.reals, "max_runup_x", path, &s.max_runup_x));
   PetscCall(lookup(h.reals, "wavemaker_position", path, &s.wavemaker_position));
+  // Optional: a checkpoint from before paddle absorption has a paddle without a correction.
+  s.paddle_error_filtered = optional_real("paddle_error_filtered", 0.0);
+  s.paddle_error_mean = optional_real("paddle_error_mean", 0.0);
+  s.paddle_correction = optional_real("paddle_correction", 0.0);
+  s.paddle_correction_velocity = optional_real("paddle_correction_velocity", 0.0);
+  s.paddle_eta_measured = optional_real("paddle_eta_measured", 0.0);
+  s.paddle_eta_target = optional_real("paddle_eta_target", 0.0);
+  s.paddle_bytes = optional_int("paddle_bytes", -1);
   PetscCall(lookup(h.reals, "imbalance", path, &s.decomposition.imbalance));
   std::vector<std::int64_t> owner, rb_step, rb_moved, out_n;
   std::vector<double> rb_before, rb_after, out_time;

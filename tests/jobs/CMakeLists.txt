@@ -24,3 +24,7 @@ set_tests_properties(breaker_report_picks_breaker_time_snapshot_and_draws PROPER
 add_test(NAME wave_stats_match_known_heights_periods_runup_and_discharge
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/wave_stats_check.py)
 set_tests_properties(wave_stats_match_known_heights_periods_runup_and_discharge PROPERTIES TIMEOUT 120 LABELS jobs)
+# The two-gauge separation of incident and reflected waves on synthetic sines (no solver run).
+add_test(NAME reflection_separation_recovers_known_amplitudes
+         COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reflection_check.py)
+set_tests_properties(reflection_separation_recovers_known_amplitudes PROPERTIES TIMEOUT 60 LABELS jobs)
