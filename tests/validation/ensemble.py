@@ -38,6 +38,9 @@ CHECKS = {
     "cnoidal": ("cnoidal_uniform_check.py", 2, []),
     "cnoidal_fine": ("cnoidal_uniform_check.py", 2, ["--d0", "0.005"]),
     "slope": ("slope_runup_check.py", 1, []),
+    "escaped_water": ("escaped_water_check.py", 1, []),
+    "overtopping": ("overtopping_check.py", 1, []),
+    "paddle_absorption": ("paddle_absorption_check.py", 1, []),
 }
 EPS = "1e-9"
 MEMBERS = {
