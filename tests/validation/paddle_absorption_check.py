@@ -29,6 +29,10 @@ import run_case
 args = run_case.parse_args(__doc__)
 g, h, H, length, x_gauge = 9.81, 0.1, 0.03, 1.2, 0.6
 c = math.sqrt(g * (h + H))
+# The case file's 4 s end just after the window; t_inc, read from the highest gauge sample,
+# moves by up to 0.1 s between runs that differ at round-off (an ensemble: 2.72 to 2.84 s for
+# t_back), so the run goes on to 4.3 s to hold the whole window in every member.
+T_END = 4.3
 
 
 def read_gauges(path):
@@ -44,7 +48,8 @@ crit = run_case.Criteria(args)
 scores = {}
 for mode in ("none", "linear"):
     out = run_case.run(args, "paddle_absorption_solitary.yaml",
-                       ["-d0", args.d0 or 0.01, "-paddle_absorption", mode, "-output_overwrite"], "absorb_" + mode)
+                       ["-d0", args.d0 or 0.01, "-paddle_absorption", mode, "-output_overwrite",
+                        "-end_time", T_END], "absorb_" + mode)
     t, xs, eta = read_gauges(out + "/gauges.csv")
     j = int(np.argmin(np.abs(np.array(xs) - x_gauge)))
     # The incident crest: the largest elevation before the wave can have come back from the
