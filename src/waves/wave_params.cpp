@@ -1,10 +1,31 @@
 #include "waves/wave_params.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <string>
 
 #include "core/check_range.hpp"
 
 namespace mpsflume {
+
+namespace {
+// PETSc 3.18's PetscOptionsEList overruns a heap buffer while it writes its own "Unknown
+// option" message for -wave_type's list (AddressSanitizer, a fuzzed case file with
+// wave_type: 2), so a value outside the list is refused here first, with the same message.
+PetscErrorCode refuse_unlisted(MPI_Comm comm, const char *key, const char *const *list, int n) {
+  PetscFunctionBeginUser;
+  char value[256] = "";
+  PetscBool set = PETSC_FALSE;
+  PetscCall(PetscOptionsGetString(nullptr, nullptr, key, value, sizeof(value), &set));
+  if (!set) PetscFunctionReturn(0);
+  std::string names;
+  for (int i = 0; i < n; ++i) {
+    if (std::strcmp(value, list[i]) == 0) PetscFunctionReturn(0);
+    names += (i ? " " : "") + std::string(list[i]);
+  }
+  SETERRQ(comm, PETSC_ERR_USER_INPUT, "Unknown option %s for %s. Available options: %s", value, key, names.c_str());
+}
+}  // namespace
 
 PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
   PetscFunctionBeginUser;
@@ -13,6 +34,8 @@ PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
   const char *spectra[] = {"jonswap", "pm"};
   PetscInt spectrum = p.spectrum == "pm" ? 1 : 0;
   PetscBool allow = p.allow_breaking ? PETSC_TRUE : PETSC_FALSE;
+  PetscCall(refuse_unlisted(comm, "-wave_type", types, 4));
+  PetscCall(refuse_unlisted(comm, "-wave_spectrum", spectra, 2));
   PetscOptionsBegin(comm, nullptr, "Waves (flume case)", nullptr);
   PetscCall(PetscOptionsEList("-wave_type", "Piston wavemaker theory: none, cnoidal, solitary or irregular (a random sea from -wave_spectrum)", nullptr, types, 4, types[which], &which, nullptr));
   PetscCall(PetscOptionsReal("-wave_height", "Local wave height at the wavemaker depth [m], >= 0 (0: from -wave_height_offshore)", nullptr, p.height, &p.height, nullptr));
