@@ -1,4 +1,5 @@
 #include "waves/cnoidal_wave.hpp"
+#include "waves/wave_input_check.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -23,14 +24,6 @@ constexpr double kBreakingRatio = 0.78;
 // interesting long waves live, 1 - m down to 1e-100 and below) are resolved with full relative
 // precision. |z| <= 460 keeps 1 - m above 1e-200, inside the argument range GSL accepts for RD.
 constexpr double kMaxLogit = 460.0;
-
-void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    std::ostringstream msg;
-    msg << what << " must be positive and finite, got " << value;
-    throw std::invalid_argument(msg.str());
-  }
-}
 
 // The Carlson forms take the complementary parameter directly: gsl_sf_ellint_Kcomp(k) forms
 // 1 - k^2 internally, which has no correct digits left once 1 - m is below ~1e-16, and loses

@@ -1,4 +1,5 @@
 #include "waves/irregular_wave.hpp"
+#include "waves/wave_input_check.hpp"
 
 #include <cmath>
 #include <random>
@@ -16,14 +17,6 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kBoundSamplesPerPeak = 200;
 // Refuses a bound scan of more samples than this (a nonsensical end time) instead of hanging.
 constexpr double kMaxBoundSamples = 1.0e8;
-
-void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    std::ostringstream msg;
-    msg << what << " must be positive and finite, got " << value;
-    throw std::invalid_argument(msg.str());
-  }
-}
 
 // Composite Simpson rule of spectrum_shape over [a, b] in units of fp (x = f / fp).
 double simpson_shape(double a, double b, double gamma, int n) {

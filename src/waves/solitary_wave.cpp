@@ -1,4 +1,5 @@
 #include "waves/solitary_wave.hpp"
+#include "waves/wave_input_check.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -14,14 +15,6 @@ namespace {
 constexpr double kCutFraction = 1.0e-3;
 constexpr double kBreakingRatio = 0.78;
 constexpr double kDblEps = 2.220446049250313e-16;
-
-void require_positive(double value, const char* what) {
-  if (!(value > 0.0) || !std::isfinite(value)) {
-    std::ostringstream msg;
-    msg << what << " must be positive and finite, got " << value;
-    throw std::invalid_argument(msg.str());
-  }
-}
 
 double sech2(double z) {
   const double c = std::cosh(z);  // overflows to inf far from the crest, giving the right 0
