@@ -37,14 +37,19 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 find_package(nlohmann_json 3 REQUIRED)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
+# The Poisson matrix is built in hypre's ParCSR format directly (solver/ppe_matrix.cpp),
+# through hypre's own headers; libhypre-dev comes with petsc-dev.
+find_path(HYPRE_INCLUDE_DIR _hypre_parcsr_mv.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 
 file(GLOB_RECURSE MPSFLUME_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER MPSFLUME_SOURCES EXCLUDE REGEX ".*/src/main\\.cpp$")
 
 add_library(mpsflume_core STATIC ${MPSFLUME_SOURCES})
 target_include_directories(mpsflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${METIS_INCLUDE_DIR})
+target_include_directories(mpsflume_core SYSTEM PUBLIC ${HYPRE_INCLUDE_DIR})
 target_link_libraries(mpsflume_core PUBLIC MPI::MPI_CXX PkgConfig::PETSC PkgConfig::HDF5MPI
-                      PkgConfig::GSL nlohmann_json::nlohmann_json ${METIS_LIBRARY})
+                      PkgConfig::GSL nlohmann_json::nlohmann_json ${METIS_LIBRARY} ${HYPRE_LIBRARY})
 target_link_libraries(mpsflume_core PRIVATE PkgConfig::YAML)
 target_compile_options(mpsflume_core PUBLIC -Wall -Wextra)
 target_compile_definitions(mpsflume_core PUBLIC MPSFLUME_VERSION="${PROJECT_VERSION}")

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include <_hypre_parcsr_mv.h>
+#include <petscmathypre.h>
+
 #include "solver/ppe_source.hpp"
 
 namespace mpsflume {
@@ -26,6 +29,105 @@ PetscErrorCode number_ppe_rows(MPI_Comm comm, Particles &p, RowNumbering &rows) 
 }
 
 namespace {
+
+// hypre's ParCSR matrix built in place: per rank a diagonal block (this rank's columns,
+// numbered locally, each row's diagonal entry first) and an off-diagonal block (other
+// ranks' columns, numbered by their place in the sorted list col_map_offd), wrapped as a
+// MATHYPRE that owns it. build_row(i, col, val, diagonal) writes particle i's off-diagonal
+// entries sorted by global column, returns their count and sets the diagonal.
+template <class BuildRow>
+PetscErrorCode assemble_parcsr(MPI_Comm comm, const Particles &p, const NeighborList &list, const RowNumbering &rows,
+                               BuildRow &build_row, PpeAssemblyBuffers &buf, Mat *A) {
+  PetscFunctionBeginUser;
+  const auto n = static_cast<std::size_t>(rows.n_rows);
+  const PetscInt lo = rows.offset, hi = rows.offset + rows.n_rows;
+  // The diagonal block's arrays start at the last assembly's size and grow by a quarter
+  // when a step has more entries: one allocation a step in the usual case, no count pass.
+  std::size_t capacity = std::max(buf.diag_capacity + buf.diag_capacity / 16, n);
+  auto *diag_i = hypre_TAlloc(HYPRE_Int, n + 1, HYPRE_MEMORY_HOST);
+  auto *diag_j = hypre_TAlloc(HYPRE_Int, capacity, HYPRE_MEMORY_HOST);
+  auto *diag_a = hypre_TAlloc(HYPRE_Complex, capacity, HYPRE_MEMORY_HOST);
+  auto *offd_i = hypre_TAlloc(HYPRE_Int, n + 1, HYPRE_MEMORY_HOST);
+  buf.offd_cols.clear();
+  buf.offd_vals.clear();
+  diag_i[0] = 0;
+  offd_i[0] = 0;
+  std::size_t nd = 0, r = 0;
+  const PetscInt *prow = p.row.data();
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (prow[i] < 0) continue;
+    const std::size_t room = static_cast<std::size_t>(list.offset[i + 1] - list.offset[i]) + 1;
+    if (buf.row_cols.size() < room) {
+      buf.row_cols.resize(room);
+      buf.row_vals.resize(room);
+    }
+    const PetscInt *col = buf.row_cols.data();
+    const PetscScalar *val = buf.row_vals.data();
+    PetscScalar diagonal = 0.0;
+    const std::size_t count = build_row(i, buf.row_cols.data(), buf.row_vals.data(), diagonal);
+    if (nd + count + 1 > capacity) {
+      capacity = std::max(capacity + capacity / 4, nd + count + 1);
+      diag_j = hypre_TReAlloc(diag_j, HYPRE_Int, capacity, HYPRE_MEMORY_HOST);
+      diag_a = hypre_TReAlloc(diag_a, HYPRE_Complex, capacity, HYPRE_MEMORY_HOST);
+    }
+    // hypre's layout: the diagonal first, then the row's other local columns in order.
+    diag_j[nd] = static_cast<HYPRE_Int>(prow[i] - lo);
+    diag_a[nd] = diagonal;
+    ++nd;
+    for (std::size_t e = 0; e < count; ++e) {
+      const PetscInt cj = col[e];
+      if (cj >= lo && cj < hi) {
+        diag_j[nd] = static_cast<HYPRE_Int>(cj - lo);
+        diag_a[nd] = val[e];
+        ++nd;
+      } else {
+        buf.offd_cols.push_back(cj);
+        buf.offd_vals.push_back(val[e]);
+      }
+    }
+    ++r;
+    diag_i[r] = static_cast<HYPRE_Int>(nd);
+    offd_i[r] = static_cast<HYPRE_Int>(buf.offd_cols.size());
+  }
+  PetscCheck(r == n, comm, PETSC_ERR_PLIB, "PPE assembly built %zu rows of %zu", r, n);
+  buf.diag_capacity = nd;
+  // Other ranks' columns: numbered by their place in the sorted set of them.
+  buf.col_map.assign(buf.offd_cols.begin(), buf.offd_cols.end());
+  std::sort(buf.col_map.begin(), buf.col_map.end());
+  buf.col_map.erase(std::unique(buf.col_map.begin(), buf.col_map.end()), buf.col_map.end());
+  const std::size_t no = buf.offd_cols.size(), n_map = buf.col_map.size();
+  auto *offd_j = hypre_TAlloc(HYPRE_Int, no, HYPRE_MEMORY_HOST);
+  auto *offd_a = hypre_TAlloc(HYPRE_Complex, no, HYPRE_MEMORY_HOST);
+  auto *col_map = hypre_TAlloc(HYPRE_BigInt, n_map, HYPRE_MEMORY_HOST);
+  for (std::size_t e = 0; e < no; ++e) {
+    offd_j[e] = static_cast<HYPRE_Int>(std::lower_bound(buf.col_map.begin(), buf.col_map.end(), buf.offd_cols[e]) -
+                                       buf.col_map.begin());
+    offd_a[e] = buf.offd_vals[e];
+  }
+  for (std::size_t m = 0; m < n_map; ++m) col_map[m] = static_cast<HYPRE_BigInt>(buf.col_map[m]);
+
+  HYPRE_BigInt starts[2] = {static_cast<HYPRE_BigInt>(lo), static_cast<HYPRE_BigInt>(hi)};
+  const auto n_global = static_cast<HYPRE_BigInt>(rows.n_rows_global);
+  hypre_ParCSRMatrix *M =
+      hypre_ParCSRMatrixCreate(comm, n_global, n_global, starts, starts, static_cast<HYPRE_Int>(n_map), 0, 0);
+  PetscCheck(M, comm, PETSC_ERR_LIB, "hypre_ParCSRMatrixCreate failed");
+  // The arrays are handed over (hypre frees them with the matrix), in place of what
+  // hypre_ParCSRMatrixInitialize would allocate.
+  hypre_CSRMatrix *diag = hypre_ParCSRMatrixDiag(M), *offd = hypre_ParCSRMatrixOffd(M);
+  hypre_CSRMatrixI(diag) = diag_i;
+  hypre_CSRMatrixJ(diag) = diag_j;
+  hypre_CSRMatrixData(diag) = diag_a;
+  hypre_CSRMatrixNumNonzeros(diag) = static_cast<HYPRE_Int>(nd);
+  hypre_CSRMatrixMemoryLocation(diag) = HYPRE_MEMORY_HOST;
+  hypre_CSRMatrixI(offd) = offd_i;
+  hypre_CSRMatrixJ(offd) = offd_j;
+  hypre_CSRMatrixData(offd) = offd_a;
+  hypre_CSRMatrixNumNonzeros(offd) = static_cast<HYPRE_Int>(no);
+  hypre_CSRMatrixMemoryLocation(offd) = HYPRE_MEMORY_HOST;
+  hypre_ParCSRMatrixColMapOffd(M) = col_map;
+  PetscCall(MatCreateFromParCSR(M, MATHYPRE, PETSC_OWN_POINTER, A));
+  PetscFunctionReturn(0);
+}
 
 // The assembly for one Laplacian pair weight; assemble_ppe picks the weight once.
 template <class PairWeight>
@@ -70,33 +172,26 @@ PetscErrorCode assemble_with(MPI_Comm comm, const Particles &p, const NeighborLi
   PetscScalar *bb;
   PetscCall(VecGetArray(*b, &bb));
 
-  // A row's entries in neighbour order (the diagonal sums in that fixed order), then
-  // sorted by column. Fills bb[r]. Free-surface rows are Dirichlet: the diagonal alone.
   // A row's weights first, for the whole neighbour range (a loop without branches), then
-  // its entries in neighbour order (the diagonal sums in that fixed order), written to the
-  // CSR arrays and sorted there by column. Free-surface rows are Dirichlet: the diagonal
-  // alone. The loops work on raw pointers and local sums: through the vectors' own
-  // pointers every store of a value could alias the sum, which then lives in memory.
+  // its off-diagonal entries in neighbour order (the diagonal sums in that fixed order),
+  // sorted by column into col/val (room for the neighbours); returns their count, sets
+  // the diagonal and fills bb[r]. Free-surface rows are Dirichlet: the diagonal alone. The loops work on
+  // raw pointers and local sums: through the vectors' own pointers every store of a value
+  // could alias the sum, which then lives in memory.
   const double *px = p.x.data(), *py = p.y.data();
   const PetscInt *prow = p.row.data();
   const auto *psurf = p.free_surface.data();
   const std::int32_t *nbr = list.nbr.data();
-  auto append_row = [&](std::size_t i) {
-    const PetscInt row = p.row[i];
-    if (p.free_surface[i]) {
-      buf.cols.push_back(row);
-      buf.vals.push_back(dirichlet_diag);
+  auto build_row = [&](std::size_t i, PetscInt *__restrict col, PetscScalar *__restrict val,
+                       PetscScalar &diagonal) -> std::size_t {
+    const PetscInt row = prow[i];
+    if (psurf[i]) {
+      diagonal = dirichlet_diag;
       bb[row - rows.offset] = 0.0;
-      return;
+      return 0;
     }
     const std::int64_t m0 = list.offset[i], m1 = list.offset[i + 1];
     const auto len = static_cast<std::size_t>(m1 - m0);
-    if (buf.weights.size() < 2 * len) buf.weights.resize(4 * len);
-    const std::size_t start = buf.cols.size();
-    buf.cols.resize(start + len + 1);
-    buf.vals.resize(start + len + 1);
-    PetscInt *__restrict col = buf.cols.data() + start;
-    PetscScalar *__restrict val = buf.vals.data() + start;
     // Gathered first, so that the weights (a square root and a division each) are
     // computed by a loop over contiguous arrays, which the compiler vectorises.
     double *__restrict w = buf.weights.data();
@@ -120,11 +215,10 @@ PetscErrorCode assemble_with(MPI_Comm comm, const Particles &p, const NeighborLi
       val[count] = -coef * wm;
       ++count;
     }
-    col[count] = row;
-    val[count] = (diag > 0.0 ? diag : dirichlet_diag) + diag_shift;
-    ++count;
+    diagonal = (diag > 0.0 ? diag : dirichlet_diag) + diag_shift;
     // Insertion sort: the columns of a row are distinct, so any sort gives the same row,
-    // and this one is cheap on the nearly ordered rows that the cell-ordered particles make.
+    // and this one is cheap on the nearly ordered rows that the cell-ordered particles make
+    // (the diagonal, which would go to the middle, is placed by the caller).
     for (std::size_t a = 1; a < count; ++a) {
       const PetscInt c_a = col[a];
       const PetscScalar v_a = val[a];
@@ -136,60 +230,23 @@ PetscErrorCode assemble_with(MPI_Comm comm, const Particles &p, const NeighborLi
       col[b2] = c_a;
       val[b2] = v_a;
     }
-    buf.cols.resize(start + count);
-    buf.vals.resize(start + count);
     bb[row - rows.offset] = source[i];
+    return count;
   };
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i)
+    longest = std::max(longest, static_cast<std::size_t>(list.offset[i + 1] - list.offset[i]));
+  if (buf.weights.size() < 2 * longest) buf.weights.resize(2 * longest);
 
   if (*A) PetscCall(MatDestroy(A));
-  PetscCall(MatCreate(comm, A));
-  PetscCall(MatSetSizes(*A, rows.n_rows, rows.n_rows, PETSC_DETERMINE, PETSC_DETERMINE));
-
   if (storage == PpeMatrixStorage::kHypre) {
-    // Straight into hypre's own format, which BoomerAMG then uses without a copy: the
-    // entries are held once (in PETSc's format they are held twice, since the
-    // preconditioner converts them), and each row goes in as it is built, so that no
-    // second copy of the matrix is held either. Preallocation needs the per-row counts of
-    // the diagonal block (columns this rank owns) and the rest first: the same tests as
-    // the entries (a neighbour inside re with a pressure, not on the surface), on the
-    // squared distance alone.
-    const double re2 = c.re_laplacian * c.re_laplacian;
-    const PetscInt lo = rows.offset, hi = rows.offset + rows.n_rows;
-    buf.d_nnz.assign(static_cast<std::size_t>(rows.n_rows), 0);
-    buf.o_nnz.assign(static_cast<std::size_t>(rows.n_rows), 0);
-    for (std::size_t i = 0; i < p.n_owned; ++i) {
-      if (prow[i] < 0) continue;
-      const PetscInt r = prow[i] - lo;
-      buf.d_nnz[r] = 1;
-      if (psurf[i]) continue;
-      const double xi = px[i], yi = py[i];
-      PetscInt d = 1, o = 0;
-      for (std::int64_t m = list.offset[i]; m < list.offset[i + 1]; ++m) {
-        const std::int32_t j = nbr[m];
-        const double rx = px[j] - xi, ry = py[j] - yi, r2 = rx * rx + ry * ry;
-        const bool entry = prow[j] >= 0 && !psurf[j] && !(r2 >= re2 || r2 <= 0.0);  // as weight_r2 tests
-        const bool own = prow[j] >= lo && prow[j] < hi;
-        d += entry && own;
-        o += entry && !own;
-      }
-      buf.d_nnz[r] = d;
-      buf.o_nnz[r] = o;
-    }
-    PetscCall(MatSetType(*A, MATHYPRE));
-    PetscCall(MatHYPRESetPreallocation(*A, 0, buf.d_nnz.data(), 0, buf.o_nnz.data()));
-    PetscCall(MatSetOption(*A, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE));
-    for (std::size_t i = 0; i < p.n_owned; ++i) {
-      if (prow[i] < 0) continue;
-      buf.cols.clear();
-      buf.vals.clear();
-      append_row(i);
-      const PetscInt row = prow[i];
-      PetscCall(MatSetValues(*A, 1, &row, static_cast<PetscInt>(buf.cols.size()), buf.cols.data(), buf.vals.data(),
-                             INSERT_VALUES));
-    }
+    // Straight into hypre's own format, which BoomerAMG then uses without a copy, and
+    // without hypre's IJ interface: its row insertion searches each row for the column it
+    // is given and its assembly then moves entries again, both more than a fifth of the
+    // assembly. The layout is the one the IJ interface makes (test PpeMatrix.hypre_storage_
+    // is_laid_out_as_hypre_ij_assembles_it), so results do not depend on the path.
+    PetscCall(assemble_parcsr(comm, p, list, rows, build_row, buf, A));
     PetscCall(VecRestoreArray(*b, &bb));
-    PetscCall(MatAssemblyBegin(*A, MAT_FINAL_ASSEMBLY));
-    PetscCall(MatAssemblyEnd(*A, MAT_FINAL_ASSEMBLY));
   } else {
     // One pass over the pairs builds the rows in CSR arrays.
     buf.row_start.resize(static_cast<std::size_t>(rows.n_rows) + 1);
@@ -198,10 +255,27 @@ PetscErrorCode assemble_with(MPI_Comm comm, const Particles &p, const NeighborLi
     buf.row_start[0] = 0;
     for (std::size_t i = 0; i < p.n_owned; ++i) {
       if (prow[i] < 0) continue;
-      append_row(i);
+      const std::size_t start = buf.cols.size();
+      const std::size_t room = static_cast<std::size_t>(list.offset[i + 1] - list.offset[i]) + 1;
+      buf.cols.resize(start + room);
+      buf.vals.resize(start + room);
+      PetscInt *col = buf.cols.data() + start;
+      PetscScalar *val = buf.vals.data() + start;
+      PetscScalar diagonal = 0.0;
+      const std::size_t count = build_row(i, col, val, diagonal);
+      // The diagonal into its place among the sorted columns.
+      const std::size_t at = static_cast<std::size_t>(std::upper_bound(col, col + count, prow[i]) - col);
+      std::copy_backward(col + at, col + count, col + count + 1);
+      std::copy_backward(val + at, val + count, val + count + 1);
+      col[at] = prow[i];
+      val[at] = diagonal;
+      buf.cols.resize(start + count + 1);
+      buf.vals.resize(start + count + 1);
       buf.row_start[prow[i] - rows.offset + 1] = static_cast<PetscInt>(buf.cols.size());
     }
     PetscCall(VecRestoreArray(*b, &bb));
+    PetscCall(MatCreate(comm, A));
+    PetscCall(MatSetSizes(*A, rows.n_rows, rows.n_rows, PETSC_DETERMINE, PETSC_DETERMINE));
     PetscCall(MatSetType(*A, MATAIJ));
     // Preallocates from the arrays (diagonal and off-diagonal blocks counted by PETSc),
     // inserts the sorted rows and assembles.

@@ -43,10 +43,16 @@ struct PpeCoefficients {
 // Row-compressed arrays of one assembly, kept by the caller so that steps reuse their
 // memory instead of allocating it again.
 struct PpeAssemblyBuffers {
-  std::vector<PetscInt> row_start, cols, d_nnz, o_nnz;
+  std::vector<PetscInt> row_start, cols;
   std::vector<PetscScalar> vals;
   std::vector<double> weights;  // one row's pair weights
   std::vector<double> source;
+  // hypre's storage: one row before it is split, the entries in other ranks' columns
+  // (global columns, then their sorted set), and the last diagonal block's size, which
+  // sizes the next one's arrays.
+  std::vector<PetscInt> row_cols, offd_cols, col_map;
+  std::vector<PetscScalar> row_vals, offd_vals;
+  std::size_t diag_capacity = 0;
 };
 
 // Where the matrix lives: PETSc's AIJ (any preconditioner), or hypre's ParCSR (MATHYPRE),

@@ -1,4 +1,6 @@
 // MPS operators on perfect and randomly perturbed lattices against exact values.
+#include <_hypre_parcsr_mv.h>
+#include <petscmathypre.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -309,6 +311,66 @@ TEST(PpeMatrix, is_symmetric_positive_definite_on_small_tank) {
   EXPECT_GT(min_pivot, 0.0);
   MatDestroy(&A);
   VecDestroy(&b);
+}
+
+// hypre's storage is built in place, not through hypre's IJ interface. BoomerAMG's
+// smoothers and the products sum a row in the order it is stored, so the built matrix
+// must be laid out exactly as the IJ interface lays out the same rows (diagonal first),
+// or results would change at round-off level with the path: array for array against a
+// matrix made the IJ way (preallocated, row by row, as PETSc's MatSetValues does it).
+TEST(PpeMatrix, hypre_storage_is_laid_out_as_hypre_ij_assembles_it) {
+  SmallTank t = make_small_tank();
+  PpeCoefficients k;
+  k.dt = 2e-3;
+  Mat A = nullptr, H = nullptr, R = nullptr;
+  Vec b = nullptr, bh = nullptr;
+  ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &A, &b, nullptr, PpeMatrixStorage::kAij), 0);
+  ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &H, &bh, nullptr, PpeMatrixStorage::kHypre), 0);
+  const PetscInt n = t.rows.n_rows_global;
+  std::vector<PetscInt> d_nnz(static_cast<std::size_t>(n)), o_nnz(static_cast<std::size_t>(n), 0);
+  for (PetscInt r = 0; r < n; ++r) {
+    PetscInt nc = 0;
+    ASSERT_EQ(MatGetRow(A, r, &nc, nullptr, nullptr), 0);
+    d_nnz[static_cast<std::size_t>(r)] = nc;
+    ASSERT_EQ(MatRestoreRow(A, r, &nc, nullptr, nullptr), 0);
+  }
+  ASSERT_EQ(MatCreate(PETSC_COMM_SELF, &R), 0);
+  ASSERT_EQ(MatSetSizes(R, n, n, n, n), 0);
+  ASSERT_EQ(MatSetType(R, MATHYPRE), 0);
+  ASSERT_EQ(MatHYPRESetPreallocation(R, 0, d_nnz.data(), 0, o_nnz.data()), 0);
+  ASSERT_EQ(MatSetOption(R, MAT_NO_OFF_PROC_ENTRIES, PETSC_TRUE), 0);
+  for (PetscInt r = 0; r < n; ++r) {
+    PetscInt nc = 0;
+    const PetscInt *cols = nullptr;
+    const PetscScalar *vals = nullptr;
+    ASSERT_EQ(MatGetRow(A, r, &nc, &cols, &vals), 0);
+    ASSERT_EQ(MatSetValues(R, 1, &r, nc, cols, vals, INSERT_VALUES), 0);
+    ASSERT_EQ(MatRestoreRow(A, r, &nc, &cols, &vals), 0);
+  }
+  ASSERT_EQ(MatAssemblyBegin(R, MAT_FINAL_ASSEMBLY), 0);
+  ASSERT_EQ(MatAssemblyEnd(R, MAT_FINAL_ASSEMBLY), 0);
+  hypre_ParCSRMatrix *built = nullptr, *ij = nullptr;
+  ASSERT_EQ(MatHYPREGetParCSR(H, &built), 0);
+  ASSERT_EQ(MatHYPREGetParCSR(R, &ij), 0);
+  for (int block = 0; block < 2; ++block) {
+    hypre_CSRMatrix *x = block ? hypre_ParCSRMatrixOffd(built) : hypre_ParCSRMatrixDiag(built);
+    hypre_CSRMatrix *y = block ? hypre_ParCSRMatrixOffd(ij) : hypre_ParCSRMatrixDiag(ij);
+    ASSERT_EQ(hypre_CSRMatrixNumRows(x), hypre_CSRMatrixNumRows(y)) << "block " << block;
+    ASSERT_EQ(hypre_CSRMatrixNumCols(x), hypre_CSRMatrixNumCols(y)) << "block " << block;
+    ASSERT_EQ(hypre_CSRMatrixNumNonzeros(x), hypre_CSRMatrixNumNonzeros(y)) << "block " << block;
+    for (HYPRE_Int r = 0; r <= hypre_CSRMatrixNumRows(x); ++r)
+      ASSERT_EQ(hypre_CSRMatrixI(x)[r], hypre_CSRMatrixI(y)[r]) << "block " << block << " row " << r;
+    for (HYPRE_Int e = 0; e < hypre_CSRMatrixNumNonzeros(x); ++e) {
+      ASSERT_EQ(hypre_CSRMatrixJ(x)[e], hypre_CSRMatrixJ(y)[e]) << "block " << block << " entry " << e;
+      ASSERT_EQ(hypre_CSRMatrixData(x)[e], hypre_CSRMatrixData(y)[e]) << "block " << block << " entry " << e;
+    }
+  }
+  EXPECT_GT(hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(built)), 10 * n);  // a real Laplacian
+  MatDestroy(&A);
+  MatDestroy(&H);
+  MatDestroy(&R);
+  VecDestroy(&b);
+  VecDestroy(&bh);
 }
 
 // Assembled straight into hypre's format, the matrix holds the same entries as PETSc's
