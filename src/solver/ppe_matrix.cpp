@@ -1,6 +1,7 @@
 #include "solver/ppe_matrix.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include <_hypre_parcsr_mv.h>
 #include <petscmathypre.h>
@@ -90,6 +91,12 @@ PetscErrorCode assemble_parcsr(MPI_Comm comm, const Particles &p, const Neighbor
     offd_i[r] = static_cast<HYPRE_Int>(buf.offd_cols.size());
   }
   PetscCheck(r == n, comm, PETSC_ERR_PLIB, "PPE assembly built %zu rows of %zu", r, n);
+  // hypre's row offsets are 32-bit here (a build without HYPRE_BIGINT).
+  PetscCheck(nd <= static_cast<std::size_t>(std::numeric_limits<HYPRE_Int>::max()) &&
+                 buf.offd_cols.size() <= static_cast<std::size_t>(std::numeric_limits<HYPRE_Int>::max()),
+             PETSC_COMM_SELF, PETSC_ERR_SUP,
+             "The Poisson matrix has %zu entries on one rank, more than hypre's 32-bit indices hold: run on more ranks",
+             nd + buf.offd_cols.size());
   buf.diag_capacity = nd;
   // Other ranks' columns: numbered by their place in the sorted set of them.
   buf.col_map.assign(buf.offd_cols.begin(), buf.offd_cols.end());
