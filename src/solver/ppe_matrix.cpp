@@ -182,9 +182,9 @@ PetscErrorCode assemble_with(MPI_Comm comm, const Particles &p, const NeighborLi
   // A row's weights first, for the whole neighbour range (a loop without branches), then
   // its off-diagonal entries in neighbour order (the diagonal sums in that fixed order),
   // sorted by column into col/val (room for the neighbours); returns their count, sets
-  // the diagonal and fills bb[r]. Free-surface rows are Dirichlet: the diagonal alone. The loops work on
-  // raw pointers and local sums: through the vectors' own pointers every store of a value
-  // could alias the sum, which then lives in memory.
+  // the diagonal and fills bb[r]. Free-surface rows are Dirichlet: the diagonal alone.
+  // The loops work on raw pointers and local sums: through the vectors' own pointers
+  // every store of a value could alias the sum, which then lives in memory.
   const double *px = p.x.data(), *py = p.y.data();
   const PetscInt *prow = p.row.data();
   const auto *psurf = p.free_surface.data();
@@ -199,6 +199,7 @@ PetscErrorCode assemble_with(MPI_Comm comm, const Particles &p, const NeighborLi
     }
     const std::int64_t m0 = list.offset[i], m1 = list.offset[i + 1];
     const auto len = static_cast<std::size_t>(m1 - m0);
+    if (buf.weights.size() < 2 * len) buf.weights.resize(4 * len);
     // Gathered first, so that the weights (a square root and a division each) are
     // computed by a loop over contiguous arrays, which the compiler vectorises.
     double *__restrict w = buf.weights.data();
@@ -240,10 +241,6 @@ PetscErrorCode assemble_with(MPI_Comm comm, const Particles &p, const NeighborLi
     bb[row - rows.offset] = source[i];
     return count;
   };
-  std::size_t longest = 0;
-  for (std::size_t i = 0; i < p.n_owned; ++i)
-    longest = std::max(longest, static_cast<std::size_t>(list.offset[i + 1] - list.offset[i]));
-  if (buf.weights.size() < 2 * longest) buf.weights.resize(2 * longest);
 
   if (*A) PetscCall(MatDestroy(A));
   if (storage == PpeMatrixStorage::kHypre) {

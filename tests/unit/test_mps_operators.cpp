@@ -313,20 +313,38 @@ TEST(PpeMatrix, is_symmetric_positive_definite_on_small_tank) {
   VecDestroy(&b);
 }
 
+// The small tank's Poisson system assembled in both storages, from the same rows.
+struct BothStorages {
+  SmallTank t = make_small_tank();
+  Mat aij = nullptr, hypre = nullptr;
+  Vec b_aij = nullptr, b_hypre = nullptr;
+  BothStorages() {
+    PpeCoefficients k;
+    k.dt = 2e-3;
+    EXPECT_EQ(assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &aij, &b_aij, nullptr, PpeMatrixStorage::kAij),
+              0);
+    EXPECT_EQ(
+        assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &hypre, &b_hypre, nullptr, PpeMatrixStorage::kHypre),
+        0);
+  }
+  ~BothStorages() {
+    MatDestroy(&aij);
+    MatDestroy(&hypre);
+    VecDestroy(&b_aij);
+    VecDestroy(&b_hypre);
+  }
+};
+
 // hypre's storage is built in place, not through hypre's IJ interface. BoomerAMG's
 // smoothers and the products sum a row in the order it is stored, so the built matrix
 // must be laid out exactly as the IJ interface lays out the same rows (diagonal first),
 // or results would change at round-off level with the path: array for array against a
 // matrix made the IJ way (preallocated, row by row, as PETSc's MatSetValues does it).
 TEST(PpeMatrix, hypre_storage_is_laid_out_as_hypre_ij_assembles_it) {
-  SmallTank t = make_small_tank();
-  PpeCoefficients k;
-  k.dt = 2e-3;
-  Mat A = nullptr, H = nullptr, R = nullptr;
-  Vec b = nullptr, bh = nullptr;
-  ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &A, &b, nullptr, PpeMatrixStorage::kAij), 0);
-  ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &H, &bh, nullptr, PpeMatrixStorage::kHypre), 0);
-  const PetscInt n = t.rows.n_rows_global;
+  BothStorages m;
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  Mat A = m.aij, H = m.hypre, R = nullptr;
+  const PetscInt n = m.t.rows.n_rows_global;
   std::vector<PetscInt> d_nnz(static_cast<std::size_t>(n)), o_nnz(static_cast<std::size_t>(n), 0);
   for (PetscInt r = 0; r < n; ++r) {
     PetscInt nc = 0;
@@ -366,29 +384,22 @@ TEST(PpeMatrix, hypre_storage_is_laid_out_as_hypre_ij_assembles_it) {
     }
   }
   EXPECT_GT(hypre_CSRMatrixNumNonzeros(hypre_ParCSRMatrixDiag(built)), 10 * n);  // a real Laplacian
-  MatDestroy(&A);
-  MatDestroy(&H);
   MatDestroy(&R);
-  VecDestroy(&b);
-  VecDestroy(&bh);
 }
 
 // Assembled straight into hypre's format, the matrix holds the same entries as PETSc's
 // AIJ assembly, bit for bit (both come from one row computation), and the same
 // right-hand side; the two storages differ only in how they are kept.
 TEST(PpeMatrix, hypre_storage_holds_the_same_entries_as_aij) {
-  SmallTank t = make_small_tank();
-  PpeCoefficients k;
-  k.dt = 2e-3;
-  Mat A = nullptr, H = nullptr, H_aij = nullptr;
-  Vec b = nullptr, bh = nullptr;
-  ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &A, &b, nullptr, PpeMatrixStorage::kAij), 0);
-  ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, t.p, t.list, t.c, t.rows, k, &H, &bh, nullptr, PpeMatrixStorage::kHypre), 0);
+  BothStorages m;
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  Mat A = m.aij, H = m.hypre, H_aij = nullptr;
+  Vec b = m.b_aij, bh = m.b_hypre;
   MatType type;
   ASSERT_EQ(MatGetType(H, &type), 0);
   EXPECT_STREQ(type, MATHYPRE);
   ASSERT_EQ(MatConvert(H, MATAIJ, MAT_INITIAL_MATRIX, &H_aij), 0);
-  const PetscInt n = t.rows.n_rows_global;
+  const PetscInt n = m.t.rows.n_rows_global;
   const std::vector<double> da = dense_copy(A, n), dh = dense_copy(H_aij, n);
   std::size_t nonzeros = 0;
   for (std::size_t e = 0; e < da.size(); ++e) {
@@ -399,9 +410,5 @@ TEST(PpeMatrix, hypre_storage_holds_the_same_entries_as_aij) {
   PetscBool same_rhs = PETSC_FALSE;
   ASSERT_EQ(VecEqual(b, bh, &same_rhs), 0);
   EXPECT_TRUE(same_rhs);
-  MatDestroy(&A);
-  MatDestroy(&H);
   MatDestroy(&H_aij);
-  VecDestroy(&b);
-  VecDestroy(&bh);
 }
