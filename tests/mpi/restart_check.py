@@ -16,9 +16,10 @@ Modes (each a CTest of its own):
   signal  SIGUSR1 to mpirun (which forwards it to every rank): exit status 75, a readable
           checkpoint named in summary.json with "status": "checkpointed_on_signal", and the
           run restarted from it equals the uninterrupted run bit for bit.
-  wall    -checkpoint_wall_interval 0.5 s over a run of a few seconds: checkpoints appear
-          (at steps that depend on the machine's speed, so the last one is whichever) and
-          a restart from the older of the two kept equals the uninterrupted run bit for bit.
+  wall    -checkpoint_wall_interval of a quarter of the uninterrupted run's wall time (so that
+          the run sees several, however fast the machine): checkpoints appear (at steps that
+          depend on the machine's speed, so the last one is whichever) and a restart from
+          the older of the two kept equals the uninterrupted run bit for bit.
   reuse   as `same`, with the preconditioner reused (-ppe_pc_reuse_steps 4) and rebuilt
           early when the iterations grow (-ppe_pc_rebuild_growth 1.05): checkpoints wait
           for a step after which the next one rebuilds, and the growth rule, re-measured
@@ -271,8 +272,10 @@ elif args.mode == "signal":
 elif args.mode == "wall":
     ref = fresh("uninterrupted")
     run(args.np, ref, ["-max_steps", 2 * STEPS])
+    with open(os.path.join(ref, "summary.json")) as f:
+        interval = max(0.01, json.load(f)["wall_time"] / 4.0)
     out = fresh("checkpointed")
-    run(args.np, out, ["-max_steps", 2 * STEPS, "-checkpoint_wall_interval", 0.5])
+    run(args.np, out, ["-max_steps", 2 * STEPS, "-checkpoint_wall_interval", "%.3f" % interval])
     names = checkpoints(out)
     check(1 <= len(names) <= 2, "wall-clock checkpoints written, at most two kept: %s" % names)
     run(args.np, out, ["-max_steps", 2 * STEPS, "-restart", os.path.join(out, names[0])])
