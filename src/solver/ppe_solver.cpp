@@ -22,7 +22,7 @@ namespace {
 // (docs/validation.md). It goes into PETSc's options database under the user's keys:
 // a key the user set, on the command line or in a case file, is left as it is, so any
 // single choice can still be overridden, and -options_view shows what was used.
-PetscErrorCode insert_fast_preset() {
+PetscErrorCode insert_fast_preset(double re_laplacian) {
   PetscFunctionBeginUser;
   static const char *const kFast[][2] = {
       {"-pc_hypre_boomeramg_coarsen_type", "HMIS"},
@@ -51,6 +51,15 @@ PetscErrorCode insert_fast_preset() {
     PetscCall(PetscOptionsHasName(nullptr, nullptr, kv[0], &set));
     if (!set) PetscCall(PetscOptionsSetValue(nullptr, kv[0], kv[1]));
   }
+  // BoomerAMG on the 2.1 d0 Laplacian (about 13 entries a row against 50 at 4.1 d0): a
+  // cheaper hierarchy and V-cycle for 35-40 % more CG iterations on the same 4.1 d0
+  // system, 11-27 % less time a step (docs/performance.md, "A preconditioner on a
+  // shorter-radius Laplacian"). Only where the system's own radius is longer.
+  constexpr double kShortRadius = 2.1;
+  PetscBool radius_set = PETSC_FALSE;
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ppe_pc_radius", &radius_set));
+  if (cg && boomeramg && !radius_set && re_laplacian > kShortRadius * (1.0 + 1e-9))
+    PetscCall(PetscOptionsSetValue(nullptr, "-ppe_pc_radius", "2.1"));
   PetscFunctionReturn(0);
 }
 }  // namespace
@@ -77,22 +86,25 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
                              "rebuild [-], 0 (off) or >= 1",
                              nullptr, rebuild_growth_, &rebuild_growth_, nullptr));
   PetscCall(PetscOptionsEList("-ppe_preset",
-                              "Built-in BoomerAMG and stopping-norm choices under the user's own -pc_hypre_* and "
-                              "-ksp_norm_type keys: fast (HMIS, ext+i with P_max 4, one aggressive level, strong "
-                              "threshold 0.5, hybrid Gauss-Seidel down/up, CG on the true residual) or petsc "
-                              "(PETSc's own BoomerAMG defaults, CG on the preconditioned residual)",
+                              "Built-in BoomerAMG, preconditioner-matrix and stopping-norm choices under the user's "
+                              "own -pc_hypre_*, -ppe_pc_radius and -ksp_norm_type keys: fast (HMIS, ext+i with P_max "
+                              "4, one aggressive level, strong threshold 0.5, hybrid Gauss-Seidel down/up, built on "
+                              "the 2.1 d0 Laplacian, CG on the true residual) or petsc (PETSc's own BoomerAMG "
+                              "defaults on the system matrix, CG on the preconditioned residual)",
                               nullptr, presets, 2, presets[0], &preset_choice, nullptr));
+  // Before -ppe_pc_radius is read: the preset gives that key its default.
+  if (preset_choice == 0) PetscCall(insert_fast_preset(re_laplacian));
   PetscCall(PetscOptionsReal("-ppe_pc_radius",
                              "Build the preconditioner on the Laplacian of this smaller radius (same particles, same "
                              "rows) while CG solves the system at re_laplacian; 0 builds it on the system itself "
-                             "[units of d0], 0 or 1.5 <= ppe_pc_radius < re_laplacian",
+                             "(default 2.1 with -ppe_preset fast and BoomerAMG, else 0) [units of d0], 0 or 1.5 <= "
+                             "ppe_pc_radius < re_laplacian",
                              nullptr, pc_radius_, &pc_radius_, nullptr));
   PetscOptionsEnd();
   PetscCheck(pc_radius_ == 0.0 || (pc_radius_ >= 1.5 && pc_radius_ < re_laplacian), comm, PETSC_ERR_ARG_OUTOFRANGE,
              "Option -ppe_pc_radius = %g is out of range: allowed 0 (off) or 1.5 <= ppe_pc_radius < re_laplacian "
              "(%g here)",
              (double)pc_radius_, re_laplacian);
-  if (preset_choice == 0) PetscCall(insert_fast_preset());
   PetscCheck(reuse_steps_ >= 1 && reuse_steps_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "Option -ppe_pc_reuse_steps = %d is out of range: allowed 1 <= ppe_pc_reuse_steps <= 1000",
              (int)reuse_steps_);

@@ -24,7 +24,8 @@ EXTRA = tuple((n, ["-re_laplacian", 2.1]) for n in ["re21"] if os.environ.get("P
 common = ["-end_time", 0.01, "-dt_max", 0.0005, "-courant", 0.2, "-output_interval", 0.01, "-ksp_rtol", 1e-12]
 crit = run_case.Criteria(args)
 fields = {}
-for name, extra in (("system", []), ("short", ["-ppe_pc_radius", 2.1])) + EXTRA:
+# Both set explicitly: the built-in preset's own choice is 2.1 (docs/performance.md).
+for name, extra in (("system", ["-ppe_pc_radius", 0]), ("short", ["-ppe_pc_radius", 2.1])) + EXTRA:
     out = run_case.run(args, "dam_break.yaml", common + extra, "pc_radius_" + name)
     last = read_snapshot(snapshot_files(out)[-1])
     order = np.argsort(last["id"])
