@@ -1,7 +1,8 @@
 # Water at rest in a tank with the enhanced scheme (-mps_scheme enhanced: dynamic
-# stabilisation and the higher-order Laplacian): the pressure of each step, not only its
-# time average, is rho g (h - y) within a few per cent (docs/theory.md, "Scheme presets";
-# jobs/bench/pressure_noise.py measures it). input/hydrostatic.yaml is the same tank with
+# stabilisation, the higher-order Laplacian and the mixed source with gamma 0.1): the
+# pressure of each step, not only its time average, is rho g (h - y) within a few per cent
+# (docs/theory.md, "Scheme presets"; jobs/bench/pressure_noise.py measures it, and the test
+# enhanced_scheme_pressure_is_hydrostatic_step_by_step checks it on a 0.3 m tank). input/hydrostatic.yaml is the same tank with
 # the paper's scheme.
 case: tank
 mps_scheme: enhanced

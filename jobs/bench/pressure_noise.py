@@ -6,8 +6,11 @@ The tank at rest (input/hydrostatic.yaml with -d0 0.01 -water_depth 0.3
 writes a checkpoint there; a restart from it writes a snapshot at every step for --window
 seconds more (0.02 s: 20 steps of 1 ms). From each snapshot it prints the bottom-wall
 pressure over rho g h (the mean over the bottom wall row away from the corners, as
-tests/validation/hydrostatic_check.py reads it) and the share of fluid particles with
-p <= 0; then their mean, standard deviation, range, and one Markdown table row.
+tests/validation/hydrostatic_check.py reads it), the share of fluid particles with
+p <= 0 (all of them, the free-surface row at p = 0 included, and the interior ones: fluid
+not flagged free surface), the L2 error of the interior fluid's pressure against
+rho g (h - y) over rho g h, and the fastest fluid particle over sqrt(g h); then their mean,
+standard deviation, range, and Markdown table rows. --np runs both runs on that many ranks.
 
 Every argument this script does not know is passed to mpsflume (both runs), so
 
@@ -53,6 +56,8 @@ def main():
     ap.add_argument("--width", type=float, default=0.3, help="tank width [m]")
     ap.add_argument("--settle", type=float, default=1.68, help="time of the checkpoint the window starts from [s]")
     ap.add_argument("--window", type=float, default=0.02, help="time with a snapshot at every step [s]")
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks of both runs")
+    ap.add_argument("--mpiexec", default="mpiexec")
     args, extra = ap.parse_known_args()
     case = ["-options_file_yaml", os.path.join(REPO, "input", "hydrostatic.yaml"), "-d0", str(args.d0),
             "-water_depth", str(args.depth), "-tank_width", str(args.width)] + extra
@@ -61,17 +66,19 @@ def main():
     for d in (settle_dir, window_dir):
         shutil.rmtree(d, ignore_errors=True)
     os.makedirs(args.workdir, exist_ok=True)
-    run([args.exe] + case + ["-output_dir", settle_dir, "-end_time", str(args.settle), "-output_interval", "0",
+    launch = [args.mpiexec, "-n", str(args.np), args.exe] if args.np > 1 else [args.exe]
+    run(launch + case + ["-output_dir", settle_dir, "-end_time", str(args.settle), "-output_interval", "0",
                              "-checkpoint_interval", str(args.settle)], os.path.join(args.workdir, "settle.log"))
     checkpoints = sorted(glob.glob(os.path.join(settle_dir, "checkpoint_*.h5")))
     if not checkpoints:
         sys.exit("no checkpoint in %s" % settle_dir)
     # An interval far below the time step writes every step.
-    run([args.exe] + case + ["-output_dir", window_dir, "-restart", checkpoints[-1],
+    run(launch + case + ["-output_dir", window_dir, "-restart", checkpoints[-1],
                              "-end_time", str(args.settle + args.window), "-output_interval", "1e-6"],
         os.path.join(args.workdir, "window.log"))
 
     h, d0, w = args.depth, args.d0, args.width
+    rgh = RHO * G * h
     rows = []
     for path in snapshot_files(window_dir):
         s = read_snapshot(path)
@@ -80,24 +87,34 @@ def main():
         x, y = s["position"][:, 0], s["position"][:, 1]
         p = s["pressure"]
         fluid = s["kind"] == 0
+        interior = fluid & (s["free_surface"] == 0)
         bottom = (s["kind"] == 1) & (y < 0) & (x > 3 * d0) & (x < w - 3 * d0)
-        rows.append((s["step"], s["time"], float(np.mean(p[bottom])) / (RHO * G * h),
-                     float(np.mean(p[fluid] <= 0.0))))
+        exact = RHO * G * (h - y[interior])
+        l2 = float(np.sqrt(np.mean((p[interior] - exact) ** 2))) / rgh
+        speed = float(np.max(np.hypot(s["velocity"][fluid, 0], s["velocity"][fluid, 1]))) / math.sqrt(G * h)
+        rows.append((s["step"], s["time"], float(np.mean(p[bottom])) / rgh, float(np.mean(p[fluid] <= 0.0)),
+                     float(np.mean(p[interior] <= 0.0)), l2, speed))
     if not rows:
         sys.exit("no snapshot in the window")
     options = " ".join(extra) if extra else "(defaults)"
-    print("tank at rest, d0 = %g m, h = %g m, width %g m, 1 rank; options: %s" % (d0, h, w, options))
-    print("%6s %9s %14s %12s" % ("step", "t [s]", "p_bottom/rgh", "share p<=0"))
-    for step, t, pb, neg in rows:
-        print("%6d %9.4f %14.3f %12.3f" % (step, t, pb, neg))
-    pb = np.array([r[2] for r in rows])
-    neg = np.array([r[3] for r in rows])
+    print("tank at rest, d0 = %g m, h = %g m, width %g m, %d rank(s); options: %s" % (d0, h, w, args.np, options))
+    print("%6s %9s %14s %12s %15s %10s %12s" % ("step", "t [s]", "p_bottom/rgh", "share p<=0", "interior p<=0",
+                                              "L2/rgh", "umax/sqrtgh"))
+    for r in rows:
+        print("%6d %9.4f %14.3f %12.3f %15.4f %10.4f %12.4f" % r)
+    a = np.array([r[2:] for r in rows])
+    pb, neg, ineg, l2, um = a.T
     print("%d steps: bottom pressure / rho g h mean %.3f, std %.3f, min %.3f, max %.3f; "
           "share of fluid with p <= 0 mean %.3f, min %.3f, max %.3f"
           % (len(rows), pb.mean(), pb.std(), pb.min(), pb.max(), neg.mean(), neg.min(), neg.max()))
+    print("interior fluid at p <= 0: mean %.4f, max %.4f; interior L2 error / rho g h: mean %.4f, max %.4f; "
+          "fastest fluid particle / sqrt(g h): max %.4f; snapshots with the bottom pressure within 3 %%: %d of %d"
+          % (ineg.mean(), ineg.max(), l2.mean(), l2.max(), um.max(), int(np.sum(np.abs(pb - 1) <= 0.03)), len(pb)))
     print("| `%s` | %.3f | %.3f | %.2f to %.2f | %.3f | %.2f to %.2f |"
           % (options, pb.mean(), pb.std(), pb.min(), pb.max(), neg.mean(), neg.min(), neg.max()))
-
+    print("| `%s` | %d rank(s) | %.3f | %.3f | %.2f to %.2f | %d of %d | %.4f | %.4f | %.3f |"
+          % (options, args.np, pb.mean(), pb.std(), pb.min(), pb.max(), int(np.sum(np.abs(pb - 1) <= 0.03)),
+             len(pb), l2.max(), ineg.max(), um.max()))
 
 if __name__ == "__main__":
     main()

@@ -19,7 +19,8 @@ PetscErrorCode insert_scheme_preset(MPI_Comm comm) {
   PetscCall(PetscOptionsEList("-mps_scheme",
                               "Preset of the scheme keys below, under any of them given by the user: paper (the seed "
                               "paper's scheme with the collision model) or enhanced (dynamic stabilisation and the "
-                              "higher-order Laplacian of Khayyer & Gotoh)",
+                              "higher-order Laplacian of Khayyer & Gotoh, the mixed source of Tanaka & Masunaga with "
+                              "ppe_relaxation 0.1)",
                               nullptr, schemes, 2, schemes[0], &scheme, nullptr));
   PetscOptionsEnd();
   if (scheme == 0) PetscFunctionReturn(0);
@@ -31,6 +32,16 @@ PetscErrorCode insert_scheme_preset(MPI_Comm comm) {
     PetscBool set = PETSC_FALSE;
     PetscCall(PetscOptionsHasName(nullptr, nullptr, kv[0], &set));
     if (!set) PetscCall(PetscOptionsSetValue(nullptr, kv[0], kv[1]));
+  }
+  // The mixed source with a weak density term (gamma 0.1): the tank's step-to-step swing
+  // halves again on top of ds and hl (docs/theory.md, "Scheme presets"). The gamma belongs
+  // to the preset's source: a user who picks the source keeps the default gamma with it.
+  PetscBool source_set = PETSC_FALSE, relaxation_set = PETSC_FALSE;
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ppe_source", &source_set));
+  PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ppe_relaxation", &relaxation_set));
+  if (!source_set) {
+    PetscCall(PetscOptionsSetValue(nullptr, "-ppe_source", "mixed"));
+    if (!relaxation_set) PetscCall(PetscOptionsSetValue(nullptr, "-ppe_relaxation", "0.1"));
   }
   PetscFunctionReturn(0);
 }

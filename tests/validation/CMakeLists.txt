@@ -11,6 +11,7 @@ function(mpsflume_validation name script nprocs timeout)
 endfunction()
 
 mpsflume_validation(hydrostatic_pressure_matches_rho_g_depth hydrostatic_check.py 1 600)
+mpsflume_validation(enhanced_scheme_pressure_is_hydrostatic_step_by_step quiet_pressure_check.py 1 600)
 mpsflume_validation(dam_break_front_matches_martin_moyce dam_break_check.py 2 900)
 mpsflume_validation(bad_input_stops_before_any_work bad_input_check.py 1 120)
 mpsflume_validation(ppe_pc_radius_changes_the_preconditioner_only pc_radius_check.py 2 300)
@@ -86,5 +87,10 @@ function(mpsflume_scheme_preset name pass fail)
 endfunction()
 mpsflume_scheme_preset(mps_scheme_enhanced_sets_dynamic_stabilisation "-stabilization ds" "-stabilization collision")
 mpsflume_scheme_preset(mps_scheme_enhanced_sets_the_higher_order_laplacian "-laplacian hl" "-laplacian standard")
+mpsflume_scheme_preset(mps_scheme_enhanced_sets_the_mixed_source "-ppe_source mixed" "-ppe_source standard")
+mpsflume_scheme_preset(mps_scheme_enhanced_sets_the_mixed_source_weight "-ppe_relaxation 0.1" "-ppe_relaxation 0.5")
+# A source the user picks keeps the default weight: the preset's 0.1 belongs to its own source.
+mpsflume_scheme_preset(mps_scheme_source_given_by_the_user_keeps_its_weight "-ppe_source standard" "-ppe_relaxation 0.1"
+                       -ppe_source standard)
 mpsflume_scheme_preset(mps_scheme_key_given_by_the_user_wins "-stabilization collision" "-stabilization ds"
                        -stabilization collision)

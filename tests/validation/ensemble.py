@@ -33,6 +33,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 # check: (script, ranks in CTest, extra arguments)
 CHECKS = {
     "hydrostatic": ("hydrostatic_check.py", 1, []),
+    "quiet_pressure": ("quiet_pressure_check.py", 1, []),
     "dam_break": ("dam_break_check.py", 2, []),
     "dam_break_fine": ("dam_break_check.py", 2, ["--d0", "0.00125"]),
     "cnoidal": ("cnoidal_uniform_check.py", 2, []),
