@@ -59,6 +59,25 @@ mpsflume_solver_preset(fast 3 4)
 mpsflume_solver_preset(default 3 4)
 mpsflume_solver_preset(petsc 6 6)
 
+# The fast preset builds BoomerAMG on the 2.1 d0 Laplacian (-ppe_pc_radius 2.1 in the options
+# database, as -options_view lists it); PETSc's preset, another preconditioner, or a system
+# radius of 2.1 d0 or less leave the hierarchy on the system matrix.
+function(mpsflume_pc_radius_preset name pass fail)
+  add_test(NAME ${name}
+           COMMAND ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/dam_break.yaml ${ARGN}
+                   -d0 0.005 -max_steps 1 -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+                   -output_overwrite -options_view)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation
+                       PASS_REGULAR_EXPRESSION "${pass}" FAIL_REGULAR_EXPRESSION "${fail}")
+endfunction()
+mpsflume_pc_radius_preset(solver_preset_fast_builds_amg_on_the_short_laplacian "-ppe_pc_radius 2.1" "-ppe_pc_radius 0")
+mpsflume_pc_radius_preset(solver_preset_petsc_builds_amg_on_the_system "-ppe_preset petsc" "-ppe_pc_radius"
+                          -ppe_preset petsc)
+mpsflume_pc_radius_preset(solver_preset_fast_leaves_other_preconditioners_on_the_system "-pc_type jacobi"
+                          "-ppe_pc_radius" -pc_type jacobi)
+mpsflume_pc_radius_preset(solver_preset_fast_leaves_a_short_system_radius_alone "-re_laplacian 2.1" "-ppe_pc_radius"
+                          -re_laplacian 2.1)
+
 # Any preconditioner chosen at run time must survive a hierarchy that changes from step to
 # step: PETSc's GAMG kept its coarse solvers through PCReset, and on the collapsing column
 # the coarse sizes changed at step 7 ("Cannot change local size of Amat after use"), or a
