@@ -34,8 +34,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(REPO, "jobs", "post"))
 from mpsflume_read import read_snapshot, snapshot_files  # noqa: E402
-
-RHO, G = 1000.0, 9.81
+from tank_at_rest import G, step_metrics  # noqa: E402
 
 
 def run(cmd, log):
@@ -78,22 +77,14 @@ def main():
         os.path.join(args.workdir, "window.log"))
 
     h, d0, w = args.depth, args.d0, args.width
-    rgh = RHO * G * h
     rows = []
     for path in snapshot_files(window_dir):
         s = read_snapshot(path)
         if s["time"] <= args.settle + 1e-9:
             continue
-        x, y = s["position"][:, 0], s["position"][:, 1]
-        p = s["pressure"]
-        fluid = s["kind"] == 0
-        interior = fluid & (s["free_surface"] == 0)
-        bottom = (s["kind"] == 1) & (y < 0) & (x > 3 * d0) & (x < w - 3 * d0)
-        exact = RHO * G * (h - y[interior])
-        l2 = float(np.sqrt(np.mean((p[interior] - exact) ** 2))) / rgh
-        speed = float(np.max(np.hypot(s["velocity"][fluid, 0], s["velocity"][fluid, 1]))) / math.sqrt(G * h)
-        rows.append((s["step"], s["time"], float(np.mean(p[bottom])) / rgh, float(np.mean(p[fluid] <= 0.0)),
-                     float(np.mean(p[interior] <= 0.0)), l2, speed))
+        m = step_metrics(s, d0, h, w)
+        rows.append((s["step"], s["time"], m["bottom"], m["neg_all"], m["neg_interior"], m["l2_interior"],
+                     m["umax"] / math.sqrt(G * h)))
     if not rows:
         sys.exit("no snapshot in the window")
     options = " ".join(extra) if extra else "(defaults)"

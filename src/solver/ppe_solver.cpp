@@ -58,8 +58,11 @@ PetscErrorCode insert_fast_preset(double re_laplacian) {
   constexpr double kShortRadius = 2.1;
   PetscBool radius_set = PETSC_FALSE;
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ppe_pc_radius", &radius_set));
-  if (cg && boomeramg && !radius_set && re_laplacian > kShortRadius * (1.0 + 1e-9))
-    PetscCall(PetscOptionsSetValue(nullptr, "-ppe_pc_radius", "2.1"));
+  if (cg && boomeramg && !radius_set && re_laplacian > kShortRadius * (1.0 + 1e-9)) {
+    char value[32];
+    PetscCall(PetscSNPrintf(value, sizeof(value), "%g", kShortRadius));
+    PetscCall(PetscOptionsSetValue(nullptr, "-ppe_pc_radius", value));
+  }
   PetscFunctionReturn(0);
 }
 }  // namespace

@@ -59,16 +59,22 @@ mpsflume_solver_preset(fast 3 4)
 mpsflume_solver_preset(default 3 4)
 mpsflume_solver_preset(petsc 6 6)
 
+# A short run of a case with -options_view: passes when the options it lists match `pass`
+# and none matches `fail` (how the presets are seen to set, or leave, their keys).
+function(mpsflume_options_view_test name case d0 steps pass fail)
+  add_test(NAME ${name}
+           COMMAND ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/${case} ${ARGN}
+                   -d0 ${d0} -max_steps ${steps} -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+                   -output_overwrite -options_view)
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation
+                       PASS_REGULAR_EXPRESSION "${pass}" FAIL_REGULAR_EXPRESSION "${fail}")
+endfunction()
+
 # The fast preset builds BoomerAMG on the 2.1 d0 Laplacian (-ppe_pc_radius 2.1 in the options
 # database, as -options_view lists it); PETSc's preset, another preconditioner, or a system
 # radius of 2.1 d0 or less leave the hierarchy on the system matrix.
 function(mpsflume_pc_radius_preset name pass fail)
-  add_test(NAME ${name}
-           COMMAND ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/dam_break.yaml ${ARGN}
-                   -d0 0.005 -max_steps 1 -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
-                   -output_overwrite -options_view)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation
-                       PASS_REGULAR_EXPRESSION "${pass}" FAIL_REGULAR_EXPRESSION "${fail}")
+  mpsflume_options_view_test(${name} dam_break.yaml 0.005 1 "${pass}" "${fail}" ${ARGN})
 endfunction()
 mpsflume_pc_radius_preset(solver_preset_fast_builds_amg_on_the_short_laplacian "-ppe_pc_radius 2.1" "-ppe_pc_radius 0")
 mpsflume_pc_radius_preset(solver_preset_petsc_builds_amg_on_the_system "-ppe_preset petsc" "-ppe_pc_radius"
@@ -97,12 +103,7 @@ set_tests_properties(slope_runup_is_smaller_on_the_permeable_slope PROPERTIES CO
 # -mps_scheme enhanced sets its keys (as -options_view lists them) and a key the user gives
 # wins over the preset's value for it.
 function(mpsflume_scheme_preset name pass fail)
-  add_test(NAME ${name}
-           COMMAND ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/hydrostatic_enhanced.yaml ${ARGN}
-                   -d0 0.02 -max_steps 2 -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
-                   -output_overwrite -options_view)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation
-                       PASS_REGULAR_EXPRESSION "${pass}" FAIL_REGULAR_EXPRESSION "${fail}")
+  mpsflume_options_view_test(${name} hydrostatic_enhanced.yaml 0.02 2 "${pass}" "${fail}" ${ARGN})
 endfunction()
 mpsflume_scheme_preset(mps_scheme_enhanced_sets_dynamic_stabilisation "-stabilization ds" "-stabilization collision")
 mpsflume_scheme_preset(mps_scheme_enhanced_sets_the_higher_order_laplacian "-laplacian hl" "-laplacian standard")

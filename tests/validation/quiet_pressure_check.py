@@ -33,10 +33,10 @@ import numpy as np
 
 import run_case
 from mpsflume_read import read_snapshot, snapshot_files
+from tank_at_rest import step_metrics
 
 args = run_case.parse_args(__doc__)
-rho, g, h, width, d0 = 1000.0, 9.81, 0.3, 0.3, 0.01
-rgh = rho * g * h
+g, h, width, d0 = 9.81, 0.3, 0.3, 0.01
 t_settle = 10.0 * math.sqrt(h / g)
 window = 0.1
 # The settling writes nothing but a checkpoint at its end; a restart from it writes every
@@ -58,15 +58,11 @@ for path in snapshot_files(out):
     s = read_snapshot(path)
     if s["time"] < t_settle - 1e-9:
         continue
-    x, y = s["position"][:, 0], s["position"][:, 1]
-    p = s["pressure"]
-    fluid = s["kind"] == 0
-    interior = fluid & (s["free_surface"] == 0)
-    wall = (s["kind"] == 1) & (y < 0) & (x > 3 * d0) & (x < width - 3 * d0)
-    bottom.append(float(np.mean(p[wall])) / rgh)
-    neg.append(float(np.mean(p[interior] <= 0.0)))
-    l2.append(float(np.sqrt(np.mean((p[interior] - rho * g * (h - y[interior])) ** 2))) / rgh)
-    umax = max(umax, float(np.max(np.hypot(s["velocity"][fluid, 0], s["velocity"][fluid, 1]))))
+    m = step_metrics(s, d0, h, width)
+    bottom.append(m["bottom"])
+    neg.append(m["neg_interior"])
+    l2.append(m["l2_interior"])
+    umax = max(umax, m["umax"])
 
 crit.require(len(bottom) >= 95, "a snapshot at every step of the window (%d, at least 95)" % len(bottom))
 if not bottom:
