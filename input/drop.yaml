@@ -13,7 +13,12 @@ viscosity: 0.0         # m^2/s: the exact solution is inviscid
 # drop becomes a compressible body ringing with a 2 ms period (its sound speed
 # sqrt(gamma / (rho kappa)) is 1 km/s) whose rarefactions empty the interior: off.
 ppe_compressibility: 0.0  # 1/Pa
-end_time: 0.0076       # s: the exact b/a is then 3.8 (the validation test stops at 2.0, 3.6 ms)
+# To t = 3.6 ms, where the exact b/a is 2.0 and the validation test judges it. Beyond it
+# the interior opens: from about 3.4 ms holes appear (the least number density inside r <
+# 0.7 falls from 1.0 n0 to 0.24 n0 by 7.6 ms), the centre pressure drops to zero and the
+# area grows by 30 %; at the default Courant number the rim's fastest particles then run
+# away at 4.6 ms (docs/validation.md, "Elliptical drop"). Every scheme here does this.
+end_time: 0.0036       # s
 dt_max: 1.0e-4         # s (the Courant limit, 5e-5 s at the start, rules)
 output_interval: 0.0004  # s
 pressure_probe: 0,0    # the drop's centre, m

@@ -43,10 +43,10 @@ from mpsflume_read import read_snapshot, snapshot_files
 args = run_case.parse_args(__doc__)
 rho, R, A0 = 1000.0, 1.0, 100.0
 d0 = args.d0 or R / 40
-t_end = 0.0036
+t_end = 0.0036  # the case file's end_time: the check runs the case to its own end
 T_START = 0.0018
 WINDOW = 10
-out = run_case.run(args, "drop.yaml", ["-d0", d0, "-drop_radius", R, "-drop_strain_rate", A0, "-end_time", t_end,
+out = run_case.run(args, "drop.yaml", ["-d0", d0, "-drop_radius", R, "-drop_strain_rate", A0,
                                         "-output_interval", 0.0003], "drop")
 
 
