@@ -25,3 +25,5 @@ probe_interval: 0.01
 gauge_x: 0.6,1.2,1.8
 viscosity: 1.0e-6
 dt_max: 0.001
+dt_max_courant: 0.51       # the step cap that follows d0: 0.51 d0 / (2 sqrt(g h)), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")

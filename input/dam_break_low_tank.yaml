@@ -13,6 +13,8 @@ column:
 escaped_particles: remove
 end_time: 0.6        # s
 dt_max: 0.0005       # s
+dt_max_courant: 0.40       # the step cap that follows d0: 0.40 d0 / (2 sqrt(g h)), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")
 courant: 0.2
 output_interval: 0.01 # s
 viscosity: 1.0e-6    # m^2/s

@@ -20,6 +20,8 @@ ppe_compressibility: 0.0  # 1/Pa
 # away at 4.6 ms (docs/validation.md, "Elliptical drop"). Every scheme here does this.
 end_time: 0.0036       # s
 dt_max: 1.0e-4         # s (the Courant limit, 5e-5 s at the start, rules)
+dt_max_courant: 0.41       # the step cap that follows d0: 0.41 d0 / (A0 R), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")
 output_interval: 0.0004  # s
 pressure_probe: 0,0    # the drop's centre, m
 probe_interval: 1.0e-6 # s: below any time step, so every step is sampled

@@ -7,5 +7,7 @@ tank:
 water_depth: 0.5     # m
 end_time: 3.0        # s, about 13 sqrt(h/g)
 dt_max: 0.001        # s
+dt_max_courant: 0.89       # the step cap that follows d0: 0.89 d0 / (2 sqrt(g h)), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")
 output_interval: 0.1 # s
 viscosity: 1.0e-6    # m^2/s

@@ -32,3 +32,5 @@ probe_interval: 0.02
 gauge_x: 2.17,4.35
 viscosity: 1.0e-6
 dt_max: 0.002
+dt_max_courant: 0.51       # the step cap that follows d0: 0.51 d0 / (2 sqrt(g h)), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")

@@ -29,3 +29,5 @@ probe_interval: 0.005
 gauge_x: 0.34,0.68,1.01,1.35,1.69,2.03
 viscosity: 1.0e-6
 dt_max: 0.0005
+dt_max_courant: 0.25       # the step cap that follows d0: 0.25 d0 / (2 sqrt(g h)), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")

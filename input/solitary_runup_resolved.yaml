@@ -25,3 +25,5 @@ probe_interval: 0.01
 # 0.5 m from the paddle (the wave made), 0.5 m before the toe (the wave that arrives), the toe.
 gauge_x: 0.5,2.0,2.5
 dt_max: 0.0005
+dt_max_courant: 0.29       # the step cap that follows d0: 0.29 d0 / (2 sqrt(g h)), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")

@@ -17,6 +17,8 @@ standing_wave:
   mode: 1
 end_time: 9.6        # s: ten linear periods and a half
 dt_max: 0.0005       # s: the paper scheme blew up at t = 4.5 s under a 1 ms cap
+dt_max_courant: 0.35       # the step cap that follows d0: 0.35 d0 / (2 sqrt(g h)), just above dt_max here, so at
+                           # a finer -d0 the step shrinks with it (docs/theory.md, "Time step")
 output_interval: 0.5 # s
 probe_interval: 0.005
 gauge_x: 0.01,0.05,0.1,0.15,0.2,0.25,0.3,0.35,0.4,0.45,0.5,0.55,0.59

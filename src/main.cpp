@@ -2,8 +2,15 @@
 
 #include <petscsys.h>
 
+#include <fcntl.h>
 #include <strings.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+#include <regex>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -46,24 +53,106 @@ std::string case_name_from_args(int argc, char **argv) {
   return dot == std::string::npos ? path : path.substr(0, dot);
 }
 
-// Collective. Any key nobody read is a typo or a key of another version: stop before work.
-PetscErrorCode check_unused_options(MPI_Comm comm) {
+// The text -help prints, caught while the options are read again. PETSc prints help only
+// through this one hook, so the text is gathered where the hook can reach it.
+std::string *help_text_sink = nullptr;
+
+PetscErrorCode catch_help_text(MPI_Comm, const char format[], ...) {
+  if (!help_text_sink) return 0;
+  va_list args;
+  va_start(args, format);
+  char buf[4096];
+  std::vsnprintf(buf, sizeof buf, format, args);
+  va_end(args);
+  *help_text_sink += buf;
+  return 0;
+}
+
+// Collective. Every key this executable reads with these options: read them again as under
+// -help, with its text caught, and take the names it lists.
+PetscErrorCode known_keys(MPI_Comm comm, const std::string &case_name, std::set<std::string> &keys) {
+  PetscFunctionBeginUser;
+  std::string text;
+  help_text_sink = &text;
+  auto *saved = PetscHelpPrintf;
+  PetscHelpPrintf = catch_help_text;
+  PetscCall(PetscOptionsSetValue(nullptr, "-help", nullptr));
+  // PETSc notes each section as printed when it is first read, with or without -help; a
+  // fresh record lets this second reading print them.
+  PetscCall(PetscOptionsHelpPrintedDestroy(&PetscOptionsHelpPrintedSingleton));
+  {
+    // The lists of solver types bypass the hook and go to stdout: hide them meanwhile.
+    std::fflush(stdout);
+    const int out = dup(STDOUT_FILENO), null = open("/dev/null", O_WRONLY);
+    if (out >= 0 && null >= 0) dup2(null, STDOUT_FILENO);
+    mpsflume::Simulation probe;
+    const PetscErrorCode ierr = probe.read_options(comm, case_name);
+    std::fflush(stdout);
+    if (out >= 0 && null >= 0) dup2(out, STDOUT_FILENO);
+    if (out >= 0) close(out);
+    if (null >= 0) close(null);
+    PetscHelpPrintf = saved;
+    help_text_sink = nullptr;
+    PetscCall(PetscOptionsClearValue(nullptr, "-help"));
+    PetscCall(ierr);
+  }
+  static const std::regex key("(^|[\\s(,])-([a-z][a-z0-9_]*)");
+  for (std::sregex_iterator it(text.begin(), text.end(), key), end; it != end; ++it)
+    if ((*it)[2].str().back() != '_') keys.insert((*it)[2].str());  // "-ds_*" in a help line is a family, not a key
+  PetscFunctionReturn(0);
+}
+
+std::size_t edit_distance(const std::string &a, const std::string &b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// Up to three valid keys close to `name`: a few edits away (a third of its length, at least
+// two), nearest first.
+std::string nearest_keys(const std::string &name, const std::set<std::string> &keys) {
+  std::vector<std::pair<std::size_t, std::string>> close;
+  const std::size_t limit = std::max<std::size_t>(2, name.size() / 3);
+  for (const auto &k : keys) {
+    const std::size_t d = edit_distance(name, k);
+    if (d <= limit) close.emplace_back(d, k);
+  }
+  std::sort(close.begin(), close.end());
+  std::string out;
+  for (std::size_t n = 0; n < close.size() && n < 3; ++n) out += (n ? " or -" : "-") + close[n].second;
+  return out;
+}
+
+// Collective. Any key nobody read is a typo or a key of another version: stop before work,
+// naming the nearest valid keys.
+PetscErrorCode check_unused_options(MPI_Comm comm, const std::string &case_name) {
   PetscFunctionBeginUser;
   PetscInt n_left = 0;
   char **names = nullptr, **values = nullptr;
   PetscCall(PetscOptionsLeftGet(nullptr, &n_left, &names, &values));
-  std::string list;
-  for (PetscInt k = 0; k < n_left; ++k) {
-    if (!list.empty()) list += ", ";
-    list += "-";
-    list += names[k];
-  }
-  const PetscInt n_unknown = n_left;  // LeftRestore zeroes its count
+  std::vector<std::string> unknown(names, names + n_left);
   PetscCall(PetscOptionsLeftRestore(nullptr, &n_left, &names, &values));
-  PetscCheck(n_unknown == 0, comm, PETSC_ERR_ARG_WRONG,
-             "Unknown option(s): %s. Run with -help to list every key; case files must use these names.",
-             list.c_str());
-  PetscFunctionReturn(0);
+  if (unknown.empty()) PetscFunctionReturn(0);
+  std::set<std::string> keys;
+  PetscCall(known_keys(comm, case_name, keys));
+  std::string list;
+  for (const auto &name : unknown) {
+    if (!list.empty()) list += "; ";
+    list += "-" + name;
+    const std::string hint = nearest_keys(name, keys);
+    if (!hint.empty()) list += " (did you mean " + hint + "?)";
+  }
+  SETERRQ(comm, PETSC_ERR_ARG_WRONG, "Unknown option(s): %s. Run with -help to list every key; case files must use these names.",
+          list.c_str());
 }
 
 PetscErrorCode run_main(int argc, char **argv, bool *stopped_on_signal) {
@@ -76,7 +165,7 @@ PetscErrorCode run_main(int argc, char **argv, bool *stopped_on_signal) {
   mpsflume::Simulation sim;
   PetscCall(sim.read_options(comm, case_name_from_args(argc, argv)));
   if (help_requested) PetscFunctionReturn(0);
-  PetscCall(check_unused_options(comm));
+  PetscCall(check_unused_options(comm, case_name_from_args(argc, argv)));
   // Installed before the set-up, so that a signal during it is not lost: it is acted on at the
   // end of the first step.
   PetscCall(mpsflume::install_stop_signal_handlers());

@@ -262,6 +262,20 @@ PetscErrorCode Simulation::initialize() {
   PetscCall(PetscPrintf(comm_, "  n0 = %.6f (re %.2f d0), n0 = %.6f and lambda = %.6f d0^2 (re %.2f d0)\n",
                         c_.n0_density, mps_.re_density, c_.n0_laplacian, c_.lambda / (mps_.d0 * mps_.d0),
                         mps_.re_laplacian));
+  // The Courant limit acts on the speed the flow has; before a wave or a front has formed
+  // it allows steps the flow to come cannot take, and those do not shrink with d0.
+  step_cap_ = time_.dt_max;
+  const char *cap_from = "-dt_max";
+  if (geometry_.reference_speed > 0.0) {
+    const double spacing_cap = time_.dt_max_courant * mps_.d0 / geometry_.reference_speed;
+    if (spacing_cap < step_cap_) {
+      step_cap_ = spacing_cap;
+      cap_from = "-dt_max_courant";
+    }
+  }
+  PetscCall(PetscPrintf(comm_, "  step cap %g s (%s; -dt_max %g s, -dt_max_courant %g x d0 / %g m/s = %g s)\n", step_cap_,
+                        cap_from, time_.dt_max, time_.dt_max_courant, geometry_.reference_speed,
+                        geometry_.reference_speed > 0.0 ? time_.dt_max_courant * mps_.d0 / geometry_.reference_speed : 0.0));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);
 }
@@ -404,7 +418,7 @@ PetscErrorCode Simulation::choose_time_step() {
   stats_.max_speed = umax;
   // The neighbour list holds pairs within re + skin; a step may move a pair closer by
   // twice a particle's displacement, so the displacement must stay under skin / 2.
-  double dt = time_.dt_max;
+  double dt = step_cap_;
   if (umax > 0.0) dt = std::min(dt, time_.courant * mps_.d0 / umax);
   if (mps_.neighbor_skin > 0.0 && umax > 0.0) dt = std::min(dt, 0.45 * mps_.neighbor_skin * mps_.d0 / (umax + mps_.gravity * dt));
   if (!(dt >= time_.dt_min)) {

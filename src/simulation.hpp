@@ -209,6 +209,7 @@ class Simulation {
   FreeSurfaceThresholds surface_thresholds_{};
 
   double t_ = 0.0, dt_ = 0.0, next_output_ = 0.0;
+  double step_cap_ = 0.0;  // the smaller of -dt_max and the spacing's cap, set at set-up
   PetscInt step_ = 0;
   RunStats stats_;
   std::string options_text_;

@@ -53,6 +53,7 @@ PetscErrorCode build_drop_case(MPI_Comm comm, const DropParams &drop, const MpsP
   PetscCall(PetscSNPrintf(line, sizeof(line), "drop: radius %g m, strain rate %g 1/s, %lld particles, domain %g m x %g m",
                           R, A0, (long long)sink.count_global(), 2 * half_w, 2 * half_h));
   geometry.summary = line;
+  geometry.reference_speed = A0 * R;
   PetscFunctionReturn(0);
 }
 

@@ -291,6 +291,7 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
                 (long long)L.count[kDummy], (long long)L.count[kWavemakerWall],
                 (long long)L.count[kWavemakerDummy]);
   geometry.summary = line;
+  if (mps.gravity > 0.0) geometry.reference_speed = 2.0 * std::sqrt(mps.gravity * L.depth);
   layout = L;
   PetscFunctionReturn(0);
 }

@@ -53,6 +53,7 @@ PetscErrorCode build_tank_case(MPI_Comm comm, const TankParams &tank, const Wall
                           dam_break ? "dam_break" : "tank", nx * d0, ny_wall * d0, nx_water * d0, ny_water * d0,
                           (long long)sink.count_global()));
   geometry.summary = line;
+  if (mps.gravity > 0.0) geometry.reference_speed = 2.0 * std::sqrt(mps.gravity * ny_water * d0);
   PetscFunctionReturn(0);
 }
 

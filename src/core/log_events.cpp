@@ -2,12 +2,25 @@
 
 namespace mpsflume {
 
+namespace {
+
+// A second Simulation in one process (the unknown-key hint reads the options again) finds
+// the stages registered: it takes them, where registering twice is an error.
+PetscErrorCode stage(const char *name, PetscLogStage *id) {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogStageGetId(name, id));
+  if (*id < 0) PetscCall(PetscLogStageRegister(name, id));
+  PetscFunctionReturn(0);
+}
+
+}  // namespace
+
 PetscErrorCode register_log_events(LogEvents &e) {
   PetscFunctionBeginUser;
   PetscCall(PetscClassIdRegister("mpsflume", &e.class_id));
-  PetscCall(PetscLogStageRegister("Setup", &e.stage_setup));
-  PetscCall(PetscLogStageRegister("TimeLoop", &e.stage_loop));
-  PetscCall(PetscLogStageRegister("Output", &e.stage_output));
+  PetscCall(stage("Setup", &e.stage_setup));
+  PetscCall(stage("TimeLoop", &e.stage_loop));
+  PetscCall(stage("Output", &e.stage_output));
   PetscCall(PetscLogEventRegister("Migrate", e.class_id, &e.migrate));
   PetscCall(PetscLogEventRegister("Ghosts", e.class_id, &e.ghosts));
   PetscCall(PetscLogEventRegister("NeighborSearch", e.class_id, &e.neighbors));

@@ -66,7 +66,8 @@ struct MpsParams {
 struct TimeParams {
   double end_time = 1.0;  // s
   double courant = 0.2;
-  double dt_max = 1.0e-3;  // s
+  double dt_max = 1.0e-3;  // s: an absolute ceiling
+  double dt_max_courant = 0.6;  // dt <= dt_max_courant d0 / reference speed of the case
   double dt_min = 1.0e-8;  // s
   PetscInt max_steps = -1;  // -1: no limit
 };

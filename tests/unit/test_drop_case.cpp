@@ -38,6 +38,11 @@ TEST(DropCase, is_a_lattice_circle_of_fluid_in_the_straining_flow) {
     sy += p.y[i];
   }
   EXPECT_TRUE(centre) << "a particle at the centre, where the pressure is compared";
+  // The step cap's speed is the rim's at the start, A0 R, reached by the lattice's top node.
+  double fastest = 0.0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) fastest = std::max(fastest, std::hypot(p.u[i], p.v[i]));
+  EXPECT_NEAR(g.reference_speed, drop.strain_rate * drop.radius, 1e-12);
+  EXPECT_NEAR(fastest, g.reference_speed, 1e-9);
   // Nodes on the circle belong to the drop: the extent is 2 R exactly, about the centre.
   EXPECT_NEAR(ymax, drop.radius, 1e-12);
   EXPECT_NEAR(ymin, -drop.radius, 1e-12);

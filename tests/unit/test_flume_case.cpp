@@ -71,6 +71,9 @@ TEST(FlumeCase, counts_by_kind_are_positive_and_match_the_layout) {
     ASSERT_TRUE(b.geometry.box.contains(b.p.x[i], b.p.y[i])) << b.p.x[i] << " " << b.p.y[i];
   EXPECT_GE(b.geometry.box.ymax, 0.25 + 0.5);
   EXPECT_NE(b.geometry.summary.find("fluid"), std::string::npos);
+  // The step cap's speed: the dam-break front over the still water, 2 sqrt(g h), h = 0.25 m
+  // on the lattice; a cnoidal wave's celerity sqrt(g (h + H)) stays below it for H < 3 h.
+  EXPECT_NEAR(b.geometry.reference_speed, 2.0 * std::sqrt(9.81 * 0.25), 1e-9);
 }
 
 TEST(FlumeCase, fluid_fills_the_still_water_region) {

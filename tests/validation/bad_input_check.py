@@ -33,7 +33,11 @@ with open(a_file, "w") as f:
     f.write("not a directory")
 bad = [
     (["-bogus_key", "1"], "Unknown option(s): -bogus_key"),
-    (["-column_widht", "0.1"], "Unknown option(s): -column_widht"),
+    (["-column_widht", "0.1"], "Unknown option(s): -column_widht (did you mean -column_width or -column_height?)"),
+    # The nearest valid keys of the case's own options and of PETSc's; none when nothing is close.
+    (["-ksp_rtool", "1e-8"], "-ksp_rtool (did you mean -ksp_rtol or -ksp_atol"),
+    (["-bogus_key", "1", "-wave_heigth", "0.1"], "Unknown option(s): -bogus_key; -wave_heigth (did you mean -wave_height?)"),
+    (["-dt_max_courant", "3"], "-dt_max_courant = 3. is out of range: allowed 0 < dt_max_courant <= 2"),
     (["-d0", "-0.01"], "-d0 = -0.01 is out of range"),
     (["-beta", "1.5"], "-beta = 1.5 is out of range"),
     (["-courant", "0"], "-courant = 0. is out of range"),
