@@ -149,14 +149,14 @@ PetscErrorCode read_time_params(MPI_Comm comm, TimeParams &p) {
   PetscCall(PetscOptionsReal("-end_time", "Simulated end time [s], > 0", nullptr, p.end_time, &p.end_time, nullptr));
   PetscCall(PetscOptionsReal("-courant", "Courant number: dt <= courant d0 / max|u| [-], 0 < courant <= 1", nullptr, p.courant, &p.courant, nullptr));
   PetscCall(PetscOptionsReal("-dt_max", "Largest time step [s], > 0: a ceiling; the spacing's cap (-dt_max_courant) may be lower", nullptr, p.dt_max, &p.dt_max, nullptr));
-  PetscCall(PetscOptionsReal("-dt_max_courant", "Step cap that follows the spacing: dt <= dt_max_courant d0 / U, U = 2 sqrt(g D) for water D deep (the drop: its rim's start speed) [-], 0 < dt_max_courant <= 2", nullptr, p.dt_max_courant, &p.dt_max_courant, nullptr));
+  PetscCall(PetscOptionsReal("-dt_max_courant", "Step cap that follows the spacing: dt <= dt_max_courant d0 / U, U = 2 sqrt(g D) for water D deep (the drop: its rim's start speed) [-], > 0 (large: -dt_max alone)", nullptr, p.dt_max_courant, &p.dt_max_courant, nullptr));
   PetscCall(PetscOptionsReal("-dt_min", "Smallest time step before the run stops as collapsed [s], 0 < dt_min <= dt_max", nullptr, p.dt_min, &p.dt_min, nullptr));
   PetscCall(options_int(PetscOptionsObject, "-max_steps", "Stop after this many steps (-1: until end_time)", nullptr, p.max_steps, &p.max_steps, nullptr));
   PetscOptionsEnd();
   MPSFLUME_CHECK_RANGE(comm, p.end_time > 0 && std::isfinite(p.end_time), "-end_time", p.end_time, "end_time > 0");
   MPSFLUME_CHECK_RANGE(comm, p.courant > 0 && p.courant <= 1, "-courant", p.courant, "0 < courant <= 1");
   MPSFLUME_CHECK_RANGE(comm, p.dt_max > 0 && std::isfinite(p.dt_max), "-dt_max", p.dt_max, "dt_max > 0");
-  MPSFLUME_CHECK_RANGE(comm, p.dt_max_courant > 0 && p.dt_max_courant <= 2, "-dt_max_courant", p.dt_max_courant, "0 < dt_max_courant <= 2");
+  MPSFLUME_CHECK_RANGE(comm, p.dt_max_courant > 0 && std::isfinite(p.dt_max_courant), "-dt_max_courant", p.dt_max_courant, "dt_max_courant > 0");
   // dt_max >= dt_min is checked on dt_min, the key a user lowers to let a run go on.
   MPSFLUME_CHECK_RANGE(comm, p.dt_min > 0 && p.dt_min <= p.dt_max, "-dt_min", p.dt_min, "0 < dt_min <= dt_max");
   MPSFLUME_CHECK_RANGE(comm, p.max_steps >= -1, "-max_steps", p.max_steps, "-1 or >= 0");

@@ -37,7 +37,7 @@ bad = [
     # The nearest valid keys of the case's own options and of PETSc's; none when nothing is close.
     (["-ksp_rtool", "1e-8"], "-ksp_rtool (did you mean -ksp_rtol or -ksp_atol"),
     (["-bogus_key", "1", "-wave_heigth", "0.1"], "Unknown option(s): -bogus_key; -wave_heigth (did you mean -wave_height?)"),
-    (["-dt_max_courant", "3"], "-dt_max_courant = 3. is out of range: allowed 0 < dt_max_courant <= 2"),
+    (["-dt_max_courant", "0"], "-dt_max_courant = 0. is out of range: allowed dt_max_courant > 0"),
     (["-d0", "-0.01"], "-d0 = -0.01 is out of range"),
     (["-beta", "1.5"], "-beta = 1.5 is out of range"),
     (["-courant", "0"], "-courant = 0. is out of range"),

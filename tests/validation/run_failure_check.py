@@ -89,7 +89,8 @@ table = [
     ("ppe", ["-ksp_max_it", "1", "-ksp_rtol", "1e-14"], 1, 1, "The pressure Poisson solve failed: DIVERGED_ITS"),
     ("ppe_2ranks", ["-ksp_max_it", "1", "-ksp_rtol", "1e-14"], 2, 1, "The pressure Poisson solve failed: DIVERGED_ITS"),
     ("dt_min", ["-courant", "0.001", "-dt_min", "0.0005"], 1, 6, "The time step collapsed"),
-    ("left_domain", ["-dt_max", "0.05", "-dt_min", "1e-9"], 1, 1, "A particle left the domain"),
+    # A 50 ms first step, past the spacing's cap as well, throws the column out at once.
+    ("left_domain", ["-dt_max", "0.05", "-dt_max_courant", "100", "-dt_min", "1e-9"], 1, 1, "A particle left the domain"),
     ("nan", ["-viscosity", "1e308"], 1, 2, "DIVERGED_NANORINF"),
 ]
 for name, opts, np, step, cause in table:
