@@ -26,6 +26,8 @@ mpsflume_validation(overtopping_volume_equals_the_water_that_left_over_the_crest
 mpsflume_validation(absorbing_paddle_lets_a_returning_wave_out paddle_absorption_check.py 1 600)
 mpsflume_validation(solitary_wave_runup_approaches_synolakis_law solitary_runup_check.py 1 900)
 mpsflume_validation(standing_wave_keeps_its_period_and_a_guarded_amplitude standing_wave_check.py 2 900)
+# Every shipped case's step cap at half its d0 is about half its own (docs/theory.md, "Time step").
+mpsflume_validation(step_cap_follows_the_spacing_in_every_case_file step_cap_check.py 1 300)
 
 # A few hundred randomly mutated case files (fuzz_input_check.py): no crash, no hang. Runs 4
 # at a time on the 2 cores it reserves; the seed (MPSFLUME_FUZZ_SEED) is printed.
