@@ -136,6 +136,11 @@ std::string nearest_keys(const std::string &name, const std::set<std::string> &k
 // naming the nearest valid keys.
 PetscErrorCode check_unused_options(MPI_Comm comm, const std::string &case_name) {
   PetscFunctionBeginUser;
+  // PETSc reads these two only in PetscFinalize: asking for them here marks them as read.
+  for (const char *late : {"-options_view", "-options_left"}) {
+    PetscBool given = PETSC_FALSE;
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, late, &given));
+  }
   PetscInt n_left = 0;
   char **names = nullptr, **values = nullptr;
   PetscCall(PetscOptionsLeftGet(nullptr, &n_left, &names, &values));

@@ -51,12 +51,13 @@ function(mpsflume_solver_preset preset down up)
     set(extra -options_file_yaml ${PROJECT_SOURCE_DIR}/input/solver/${preset}.yaml)
   endif()
   add_test(NAME ${name}
-           COMMAND ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/dam_break.yaml
+           COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/output_matches.py
+                   "--pass=Type 0=Jac, 3=hGS, 6=hSGS, 9=GE: +${down} +${up} +9" --
+                   ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/dam_break.yaml
                    ${extra} -d0 0.005 -max_steps 2
                    -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/work/preset_${preset} -output_overwrite
                    -pc_hypre_boomeramg_print_statistics 1)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation
-                       PASS_REGULAR_EXPRESSION "Type 0=Jac, 3=hGS, 6=hSGS, 9=GE: +${down} +${up} +9")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation)
 endfunction()
 mpsflume_solver_preset(l1_smoother 13 14)
 mpsflume_solver_preset(fast 3 4)
@@ -67,11 +68,11 @@ mpsflume_solver_preset(petsc 6 6)
 # and none matches `fail` (how the presets are seen to set, or leave, their keys).
 function(mpsflume_options_view_test name case d0 steps pass fail)
   add_test(NAME ${name}
-           COMMAND ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/${case} ${ARGN}
+           COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/output_matches.py "--pass=${pass}" "--fail=${fail}" --
+                   ${MPSFLUME_EXE} -options_file_yaml ${PROJECT_SOURCE_DIR}/input/${case} ${ARGN}
                    -d0 ${d0} -max_steps ${steps} -output_interval 0 -output_dir ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
                    -output_overwrite -options_view)
-  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation
-                       PASS_REGULAR_EXPRESSION "${pass}" FAIL_REGULAR_EXPRESSION "${fail}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120 LABELS validation)
 endfunction()
 
 # The fast preset builds BoomerAMG on the 2.1 d0 Laplacian (-ppe_pc_radius 2.1 in the options
