@@ -9,8 +9,8 @@
 #include <mpi.h>
 #include <petscsys.h>
 
+#include "core/domain_box.hpp"
 #include "core/particles.hpp"
-#include "parallel/decomposition.hpp"
 
 namespace mpsflume {
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/domain_box.hpp"
 #include "core/particles.hpp"
-#include "parallel/decomposition.hpp"
 
 namespace mpsflume {
 

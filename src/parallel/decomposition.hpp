@@ -9,15 +9,11 @@
 
 #include <petscsys.h>
 
+#include "core/domain_box.hpp"
 #include "core/params.hpp"
 #include "core/particles.hpp"
 
 namespace mpsflume {
-
-struct DomainBox {
-  double xmin = 0, ymin = 0, xmax = 0, ymax = 0;
-  bool contains(double x, double y) const { return x >= xmin && x < xmax && y >= ymin && y < ymax; }
-};
 
 // Which ghost values update_ghosts() refreshes.
 enum GhostField : unsigned {

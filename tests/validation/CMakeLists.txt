@@ -26,6 +26,14 @@ mpsflume_validation(overtopping_volume_equals_the_water_that_left_over_the_crest
 mpsflume_validation(absorbing_paddle_lets_a_returning_wave_out paddle_absorption_check.py 1 600)
 mpsflume_validation(solitary_wave_runup_approaches_synolakis_law solitary_runup_check.py 1 900)
 mpsflume_validation(standing_wave_keeps_its_period_and_a_guarded_amplitude standing_wave_check.py 2 900)
+# docs/user-guide.md's case-file and output tables against input/ and what short runs write.
+mpsflume_validation(user_guide_lists_every_case_file_and_every_output_field user_guide_check.py 1 300)
+# Its key tables are what `mpsflume -help` gives (jobs/post/keys_table.py --update regenerates them).
+add_test(NAME user_guide_key_tables_are_current
+         COMMAND ${MPSFLUME_PYTHON} ${PROJECT_SOURCE_DIR}/jobs/post/keys_table.py --exe ${MPSFLUME_EXE}
+                 --check ${PROJECT_SOURCE_DIR}/docs/user-guide.md)
+set_tests_properties(user_guide_key_tables_are_current PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120
+                     LABELS validation)
 # Every shipped case's step cap at half its d0 is about half its own (docs/theory.md, "Time step").
 mpsflume_validation(step_cap_follows_the_spacing_in_every_case_file step_cap_check.py 1 300)
 
