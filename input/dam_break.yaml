@@ -13,3 +13,7 @@ dt_max: 0.0005       # s
 courant: 0.2
 output_interval: 0.01 # s
 viscosity: 1.0e-6    # m^2/s
+# The surge climbs the right wall as a jet that leaves the domain's top (0.45 m) at
+# t = 0.36 s (2.3 m/s upwards, at d0 = 2.5 and 5 mm): taken out of the run and counted
+# (summary.json, step_log.csv) instead of stopping it, so the case runs to its end.
+escaped_particles: remove
