@@ -21,7 +21,6 @@
 #include "core/integer_options.hpp"
 #include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
-#include "mps/conservative_gradient.hpp"
 #include "mps/dynamic_stabilization.hpp"
 #include "mps/particle_shifting.hpp"
 #include "mps/permeable_drag.hpp"
@@ -122,6 +121,18 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
   c_ = make_mps_constants(mps_);
   ppe_source_ = ppe_source_function(mps_.ppe_source);
   ppe_source_needs_ = ppe_source_needs(mps_.ppe_source);
+  pressure_gradient_ = PressureGradient(mps_.gradient, mps_.gc_min_eigen_ratio);
+  mark_surface_ = free_surface_rule(mps_.free_surface);
+  switch (mps_.stabilization) {
+    case Stabilization::kCollision:
+      if (mps_.collision_distance > 0.0) stabilize_ = &Simulation::apply_collisions;
+      break;
+    case Stabilization::kDynamic:
+      stabilize_ = &Simulation::apply_dynamic_stabilization;
+      break;
+    case Stabilization::kNone:
+      break;
+  }
   surface_thresholds_ = {mps_.beta * c_.n0_density, mps_.free_surface_beta_min * c_.n0_density,
                          mps_.free_surface_asymmetry * flat_surface_asymmetry(mps_.re_density)};
   PetscCall(ppe_.create(comm, mps_.re_laplacian));
@@ -481,25 +492,14 @@ PetscErrorCode Simulation::predict_explicit() {
   }
   PetscCall(move_wavemaker());
   PetscCall(PetscLogEventEnd(ev_.explicit_stage, 0, 0, 0, 0));
-  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-  PetscCall(decomp_.update_ghosts(p_, kGhostPosition | kGhostVelocity));
-  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(refresh_ghosts(kGhostPosition | kGhostVelocity));
   PetscFunctionReturn(0);
 }
 
 // Not in the paper: what keeps close pairs apart (-stabilization, docs/theory.md section 3).
 PetscErrorCode Simulation::stabilize_pairs() {
   PetscFunctionBeginUser;
-  switch (mps_.stabilization) {
-    case Stabilization::kCollision:
-      if (mps_.collision_distance > 0.0) PetscCall(apply_collisions());
-      break;
-    case Stabilization::kDynamic:
-      PetscCall(apply_dynamic_stabilization());
-      break;
-    case Stabilization::kNone:
-      break;
-  }
+  if (stabilize_) PetscCall((this->*stabilize_)());
   PetscFunctionReturn(0);
 }
 
@@ -518,9 +518,7 @@ PetscErrorCode Simulation::apply_collisions() {
     p_.v[i] = lap_v_[i];
   }
   PetscCall(PetscLogEventEnd(ev_.explicit_stage, 0, 0, 0, 0));
-  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-  PetscCall(decomp_.update_ghosts(p_, kGhostPosition | kGhostVelocity));
-  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(refresh_ghosts(kGhostPosition | kGhostVelocity));
   PetscFunctionReturn(0);
 }
 
@@ -535,9 +533,7 @@ PetscErrorCode Simulation::apply_dynamic_stabilization() {
     ds_spacing_.resize(p_.size());
     compute_local_spacing(p_, pairs_within(mps_.d0), mps_.d0, ds_spacing_.data());
     PetscCall(PetscLogEventEnd(ev_.explicit_stage, 0, 0, 0, 0));
-    PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-    PetscCall(decomp_.update_ghost_values(p_, ds_spacing_));
-    PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+    PetscCall(refresh_ghost_values(ds_spacing_));
     PetscCall(PetscLogEventBegin(ev_.explicit_stage, 0, 0, 0, 0));
     compute_dynamic_stabilization_local(p_, pairs_within(mps_.ds_distance * mps_.d0), mps_.ds_distance, mps_.ds_coefficient, dt_, ds_spacing_.data(),
                                         lap_u_.data(), lap_v_.data());
@@ -550,9 +546,7 @@ PetscErrorCode Simulation::apply_dynamic_stabilization() {
     p_.v[i] = lap_v_[i];
   }
   PetscCall(PetscLogEventEnd(ev_.explicit_stage, 0, 0, 0, 0));
-  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-  PetscCall(decomp_.update_ghosts(p_, kGhostVelocity));
-  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(refresh_ghosts(kGhostVelocity));
   PetscFunctionReturn(0);
 }
 
@@ -698,17 +692,10 @@ PetscErrorCode Simulation::compute_number_density_star() {
 
 PetscErrorCode Simulation::mark_free_surface() {
   PetscFunctionBeginUser;
-  if (mps_.free_surface == FreeSurfaceRule::kAuxiliary) {
-    asymmetry_.resize(p_.n_owned);
-    compute_neighbor_asymmetry(p_, pairs_within(c_.re_density), c_.re_density, c_.n0_density, asymmetry_.data());
-    mark_surface_auxiliary(p_, asymmetry_.data(), surface_thresholds_, p_.free_surface);
-  } else {
-    mark_surface_by_number_density(p_, surface_thresholds_.number_density, p_.free_surface);
-  }
+  mark_surface_(p_, pairs_within(c_.re_density), c_.re_density, c_.n0_density, surface_thresholds_, asymmetry_,
+                p_.free_surface);
   PetscCall(ppe_.number_rows(p_));
-  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-  PetscCall(decomp_.update_ghosts(p_, kGhostFreeSurface | kGhostRow | kGhostNumberDensity));
-  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(refresh_ghosts(kGhostFreeSurface | kGhostRow | kGhostNumberDensity));
   PetscFunctionReturn(0);
 }
 
@@ -763,9 +750,7 @@ PetscErrorCode Simulation::solve_ppe() {
   stats_.last_ppe_iterations = solve_stats_.iterations;
   stats_.ppe_iterations_sum += solve_stats_.iterations;
   stats_.ppe_iterations_max = std::max(stats_.ppe_iterations_max, solve_stats_.iterations);
-  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-  PetscCall(decomp_.update_ghosts(p_, kGhostPressure));
-  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(refresh_ghosts(kGhostPressure));
   PetscFunctionReturn(0);
 }
 
@@ -798,9 +783,7 @@ PetscErrorCode Simulation::correct() {
 PetscErrorCode Simulation::shift_particles() {
   PetscFunctionBeginUser;
   if (mps_.particle_shifting == 0) PetscFunctionReturn(0);
-  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-  PetscCall(decomp_.update_ghosts(p_, kGhostPosition | kGhostVelocity));
-  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(refresh_ghosts(kGhostPosition | kGhostVelocity));
   PetscCall(build_neighbors());
   PetscCall(PetscLogEventBegin(ev_.correct, 0, 0, 0, 0));
   const ShiftingParams params{static_cast<ShiftingKind>(mps_.particle_shifting), mps_.particle_shifting_coefficient,
@@ -822,25 +805,25 @@ PetscErrorCode Simulation::shift_particles() {
 // <grad p> of owned particles into (grad_x_, grad_y_), in the form -pressure_gradient names.
 PetscErrorCode Simulation::compute_pressure_gradient_owned() {
   PetscFunctionBeginUser;
-  switch (mps_.gradient) {
-    case GradientForm::kCmps:
-      p_hat_.resize(p_.size());
-      compute_local_minimum(p_, pairs_within(c_.re_density), p_.p.data(), c_.re_density, p_hat_.data());
-      PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
-      PetscCall(decomp_.update_ghost_values(p_, p_hat_));
-      PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
-      compute_cmps_gradient(p_, pairs_within(c_.re_density), p_.p.data(), p_hat_.data(), c_, grad_x_.data(), grad_y_.data());
-      break;
-    case GradientForm::kCorrected:
-      compute_corrective_matrices(p_, pairs_within(c_.re_density), c_, mps_.gc_min_eigen_ratio, corrective_);
-      compute_corrected_gradient(p_, pairs_within(c_.re_density), p_.p.data(), c_, corrective_, grad_x_.data(), grad_y_.data());
-      break;
-    case GradientForm::kLocalMinimum:
-    case GradientForm::kPlain:
-    case GradientForm::kSymmetric:
-      compute_pressure_gradient(p_, pairs_within(c_.re_density), p_.p.data(), c_, mps_.gradient, grad_x_.data(), grad_y_.data());
-      break;
-  }
+  const GhostValueRefresh refresh = [this](std::vector<double> &values) { return refresh_ghost_values(values); };
+  PetscCall(pressure_gradient_.compute(p_, pairs_within(c_.re_density), p_.p.data(), c_, refresh, grad_x_.data(),
+                                       grad_y_.data()));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::refresh_ghosts(unsigned fields) {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(decomp_.update_ghosts(p_, fields));
+  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode Simulation::refresh_ghost_values(std::vector<double> &values) {
+  PetscFunctionBeginUser;
+  PetscCall(PetscLogEventBegin(ev_.ghosts, 0, 0, 0, 0));
+  PetscCall(decomp_.update_ghost_values(p_, values));
+  PetscCall(PetscLogEventEnd(ev_.ghosts, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 

@@ -23,10 +23,10 @@
 #include "core/particles.hpp"
 #include "io/checkpoint.hpp"
 #include "mps/cell_order.hpp"
-#include "mps/corrective_matrix.hpp"
 #include "mps/free_surface.hpp"
 #include "mps/neighbor_grid.hpp"
 #include "mps/operators.hpp"
+#include "mps/pressure_gradient.hpp"
 #include "parallel/decomposition.hpp"
 #include "solver/ppe_solver.hpp"
 #include "solver/ppe_source.hpp"
@@ -91,6 +91,11 @@ class Simulation {
   PetscErrorCode apply_collisions();
   PetscErrorCode apply_dynamic_stabilization();
   PetscErrorCode compute_pressure_gradient_owned();
+  // Collective. Ghost copies of the owned particles' `fields` (kGhost* bits), or of a
+  // per-particle array outside Particles (p_.size() entries), from their owners, timed
+  // under the ghosts log event.
+  PetscErrorCode refresh_ghosts(unsigned fields);
+  PetscErrorCode refresh_ghost_values(std::vector<double> &values);
   // Collective. `restored_from` names the checkpoint when the state was just read from one
   // (its particles are checked before anything bins or partitions them).
   PetscErrorCode check_state(const std::string &restored_from = "");
@@ -185,6 +190,12 @@ class Simulation {
   // The Poisson source of -ppe_source, chosen once in read_options, and what it reads.
   PpeSourceFunction ppe_source_ = nullptr;
   PpeSourceNeeds ppe_source_needs_;
+  // The other scheme choices, resolved once in read_options: the pressure gradient of
+  // -pressure_gradient (with its scratch), the phase of -stabilization (null: none, or
+  // collision with -collision_distance 0) and the rule of -free_surface.
+  PressureGradient pressure_gradient_;
+  PetscErrorCode (Simulation::*stabilize_)() = nullptr;
+  FreeSurfaceRuleFunction mark_surface_ = nullptr;
   LogEvents ev_;
 
   Particles p_;
@@ -202,9 +213,8 @@ class Simulation {
   // Scratch arrays reused every step (no allocation in the loop once sized).
   std::vector<double> lap_u_, lap_v_, grad_x_, grad_y_, div_, n_start_, drag_x_, drag_y_;
   std::vector<double> rate_start_, rate_star_, ppe_rhs_;
-  std::vector<double> p_hat_, asymmetry_;  // cmps: local minima (owned and ghosts); auxiliary surface rule
+  std::vector<double> asymmetry_;  // auxiliary surface rule
   std::vector<double> ds_spacing_;  // -ds_reference local: each particle's local spacing (owned and ghosts)
-  std::vector<CorrectiveMatrix> corrective_;  // gc
   std::vector<double> shift_x_, shift_y_, shift_scratch_;  // -particle_shifting
   FreeSurfaceThresholds surface_thresholds_{};
 

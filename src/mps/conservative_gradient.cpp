@@ -2,7 +2,21 @@
 
 #include <algorithm>
 
+#include "mps/gradient_sum.hpp"
+
 namespace mpsflume {
+
+namespace {
+
+// d_ij = (phi_i - phi_hat_i) + (phi_j - phi_hat_j), the sum of the two excesses over the
+// local minima, so that the pair term of (i, j) and of (j, i) are the same number bit for bit.
+struct ExcessSumTerm {
+  const double *phi, *phi_hat;
+  double own(std::size_t i) const { return phi[i] - phi_hat[i]; }
+  double operator()(double excess_i, std::int32_t j) const { return excess_i + (phi[j] - phi_hat[j]); }
+};
+
+}  // namespace
 
 void compute_local_minimum(const Particles &p, const NeighborList &list, const double *phi, double re,
                            double *phi_hat) {
@@ -12,28 +26,7 @@ void compute_local_minimum(const Particles &p, const NeighborList &list, const d
 
 void compute_cmps_gradient(const Particles &p, const NeighborList &list, const double *phi, const double *phi_hat,
                            const MpsConstants &c, double *gx, double *gy) {
-  const double re = c.re_density;
-  const double coef = kDim / c.n0_density;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const double xi = p.x[i], yi = p.y[i];
-    const double excess_i = phi[i] - phi_hat[i];
-    double sx = 0.0, sy = 0.0;
-    for (std::int64_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      const std::int32_t j = list.nbr[k];
-      if (!has_pressure(p.kind[j])) continue;
-      const double rx = p.x[j] - xi, ry = p.y[j] - yi;
-      const double r2 = rx * rx + ry * ry;
-      const double w = weight_r2(r2, re);
-      if (w == 0.0) continue;
-      // Written as the sum of the two excesses over the local minima, so that the pair term
-      // of (i, j) and of (j, i) are the same number bit for bit.
-      const double f = (excess_i + (phi[j] - phi_hat[j])) * w / r2;
-      sx += f * rx;
-      sy += f * ry;
-    }
-    gx[i] = coef * sx;
-    gy[i] = coef * sy;
-  }
+  gradient_sum(p, list, c.re_density, ExcessSumTerm{phi, phi_hat}, Eq3Scale{kDim / c.n0_density}, gx, gy);
 }
 
 }  // namespace mpsflume

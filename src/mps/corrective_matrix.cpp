@@ -2,7 +2,24 @@
 
 #include <cmath>
 
+#include "mps/gradient_sum.hpp"
+
 namespace mpsflume {
+
+namespace {
+
+// <grad phi>_i = C_i s_i / n0.
+struct CorrectedScale {
+  double inv_n0;
+  const CorrectiveMatrix *matrices;
+  void operator()(std::size_t i, double sx, double sy, double *gx, double *gy) const {
+    const CorrectiveMatrix &m = matrices[i];
+    gx[i] = inv_n0 * (m.xx * sx + m.xy * sy);
+    gy[i] = inv_n0 * (m.xy * sx + m.yy * sy);
+  }
+};
+
+}  // namespace
 
 std::size_t compute_corrective_matrices(const Particles &p, const NeighborList &list, const MpsConstants &c,
                                         double min_eigen_ratio, std::vector<CorrectiveMatrix> &matrices) {
@@ -11,20 +28,13 @@ std::size_t compute_corrective_matrices(const Particles &p, const NeighborList &
   matrices.resize(p.n_owned);
   std::size_t fallbacks = 0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const double xi = p.x[i], yi = p.y[i];
     double axx = 0.0, axy = 0.0, ayy = 0.0;
-    for (std::int64_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      const std::int32_t j = list.nbr[k];
-      if (!has_pressure(p.kind[j])) continue;
-      const double rx = p.x[j] - xi, ry = p.y[j] - yi;
-      const double r2 = rx * rx + ry * ry;
-      const double w = weight_r2(r2, re);
-      if (w == 0.0) continue;
+    for_each_pressure_neighbor(p, list, re, i, [&](std::int32_t, double rx, double ry, double r2, double w) {
       const double f = w / r2;
       axx += f * rx * rx;
       axy += f * rx * ry;
       ayy += f * ry * ry;
-    }
+    });
     axx *= inv_n0;
     axy *= inv_n0;
     ayy *= inv_n0;
@@ -49,26 +59,7 @@ std::size_t compute_corrective_matrices(const Particles &p, const NeighborList &
 void compute_corrected_gradient(const Particles &p, const NeighborList &list, const double *phi,
                                 const MpsConstants &c, const std::vector<CorrectiveMatrix> &matrices, double *gx,
                                 double *gy) {
-  const double re = c.re_density;
-  const double inv_n0 = 1.0 / c.n0_density;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const double xi = p.x[i], yi = p.y[i], fi = phi[i];
-    double sx = 0.0, sy = 0.0;
-    for (std::int64_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      const std::int32_t j = list.nbr[k];
-      if (!has_pressure(p.kind[j])) continue;
-      const double rx = p.x[j] - xi, ry = p.y[j] - yi;
-      const double r2 = rx * rx + ry * ry;
-      const double w = weight_r2(r2, re);
-      if (w == 0.0) continue;
-      const double f = (phi[j] - fi) * w / r2;
-      sx += f * rx;
-      sy += f * ry;
-    }
-    const CorrectiveMatrix &m = matrices[i];
-    gx[i] = inv_n0 * (m.xx * sx + m.xy * sy);
-    gy[i] = inv_n0 * (m.xy * sx + m.yy * sy);
-  }
+  gradient_sum(p, list, c.re_density, DifferenceTerm{phi}, CorrectedScale{1.0 / c.n0_density, matrices.data()}, gx, gy);
 }
 
 }  // namespace mpsflume

@@ -51,4 +51,29 @@ void mark_surface_auxiliary(const Particles &p, const double *asymmetry, const F
   }
 }
 
+namespace {
+
+void mark_by_number_density(const Particles &p, const NeighborList &, double, double, const FreeSurfaceThresholds &t,
+                            std::vector<double> &, std::vector<std::uint8_t> &flags) {
+  mark_surface_by_number_density(p, t.number_density, flags);
+}
+
+void mark_by_number_density_and_asymmetry(const Particles &p, const NeighborList &list, double re, double n0,
+                                          const FreeSurfaceThresholds &t, std::vector<double> &asymmetry,
+                                          std::vector<std::uint8_t> &flags) {
+  asymmetry.resize(p.n_owned);
+  compute_neighbor_asymmetry(p, list, re, n0, asymmetry.data());
+  mark_surface_auxiliary(p, asymmetry.data(), t, flags);
+}
+
+}  // namespace
+
+FreeSurfaceRuleFunction free_surface_rule(FreeSurfaceRule rule) {
+  switch (rule) {
+    case FreeSurfaceRule::kAuxiliary: return mark_by_number_density_and_asymmetry;
+    case FreeSurfaceRule::kNumberDensity: break;
+  }
+  return mark_by_number_density;
+}
+
 }  // namespace mpsflume

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/params.hpp"
 #include "core/particles.hpp"
 #include "mps/neighbor_grid.hpp"
 
@@ -35,5 +36,14 @@ void mark_surface_by_number_density(const Particles &p, double threshold, std::v
 // Surface where n_i < beta_min n0, or where n_i < beta n0 and |F_i| >= alpha |F_flat|.
 void mark_surface_auxiliary(const Particles &p, const double *asymmetry, const FreeSurfaceThresholds &t,
                             std::vector<std::uint8_t> &flags);
+
+// The rule of -free_surface with what it reads, as one function chosen once at set-up
+// (free_surface_rule): writes the flags of owned particles, from the number densities of
+// owned particles and, for the auxiliary rule, their neighbours within re, whose
+// asymmetry it keeps in `scratch`.
+using FreeSurfaceRuleFunction = void (*)(const Particles &p, const NeighborList &list, double re, double n0,
+                                         const FreeSurfaceThresholds &t, std::vector<double> &scratch,
+                                         std::vector<std::uint8_t> &flags);
+FreeSurfaceRuleFunction free_surface_rule(FreeSurfaceRule rule);
 
 }  // namespace mpsflume

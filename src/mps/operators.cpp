@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "mps/gradient_sum.hpp"
+
 namespace mpsflume {
 
 MpsConstants make_mps_constants(const MpsParams &params) {
@@ -107,28 +109,57 @@ void compute_laplacian(const Particles &p, const NeighborList &list, const doubl
     laplacian_loop(p, list, phi, StandardLaplacianWeight{c.re_laplacian}, coef, lap);
 }
 
+namespace {
+
+// d_ij = phi_j - phi_hat_i, phi_hat_i the local minimum: the `min` form.
+struct LocalMinimumTerm {
+  const Particles &p;
+  const NeighborList &list;
+  const double *phi;
+  double re2;
+  double own(std::size_t i) const { return local_minimum(p, list, phi, re2, i); }
+  double operator()(double phi_hat_i, std::int32_t j) const { return phi[j] - phi_hat_i; }
+};
+
+// d_ij = phi_j + phi_i: the symmetric form.
+struct SumTerm {
+  const double *phi;
+  double own(std::size_t i) const { return phi[i]; }
+  double operator()(double phi_i, std::int32_t j) const { return phi[j] + phi_i; }
+};
+
+void local_minimum_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
+                            double *gx, double *gy) {
+  const double re = c.re_density;
+  gradient_sum(p, list, re, LocalMinimumTerm{p, list, phi, re * re}, Eq3Scale{kDim / c.n0_density}, gx, gy);
+}
+
+void plain_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
+                    double *gx, double *gy) {
+  gradient_sum(p, list, c.re_density, DifferenceTerm{phi}, Eq3Scale{kDim / c.n0_density}, gx, gy);
+}
+
+void symmetric_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
+                        double *gx, double *gy) {
+  gradient_sum(p, list, c.re_density, SumTerm{phi}, Eq3Scale{kDim / c.n0_density}, gx, gy);
+}
+
+}  // namespace
+
+Eq3GradientFunction eq3_gradient_function(GradientForm form) {
+  switch (form) {
+    case GradientForm::kLocalMinimum: return local_minimum_gradient;
+    case GradientForm::kSymmetric: return symmetric_gradient;
+    case GradientForm::kPlain:
+    case GradientForm::kCmps:
+    case GradientForm::kCorrected: break;
+  }
+  return plain_gradient;
+}
+
 void compute_pressure_gradient(const Particles &p, const NeighborList &list, const double *phi,
                                const MpsConstants &c, GradientForm form, double *gx, double *gy) {
-  const double re = c.re_density, re2 = re * re;
-  const double coef = kDim / c.n0_density;
-  for (std::size_t i = 0; i < p.n_owned; ++i) {
-    const double xi = p.x[i], yi = p.y[i];
-    const double phi_hat = form == GradientForm::kLocalMinimum ? local_minimum(p, list, phi, re2, i) : phi[i];
-    double sx = 0.0, sy = 0.0;
-    for (std::int64_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
-      const std::int32_t j = list.nbr[k];
-      if (!has_pressure(p.kind[j])) continue;
-      const double rx = p.x[j] - xi, ry = p.y[j] - yi;
-      const double r2 = rx * rx + ry * ry;
-      const double w = weight_r2(r2, re);
-      if (w == 0.0) continue;
-      const double f = (form == GradientForm::kSymmetric ? phi[j] + phi[i] : phi[j] - phi_hat) * w / r2;
-      sx += f * rx;
-      sy += f * ry;
-    }
-    gx[i] = coef * sx;
-    gy[i] = coef * sy;
-  }
+  eq3_gradient_function(form)(p, list, phi, c, gx, gy);
 }
 
 }  // namespace mpsflume

@@ -77,9 +77,16 @@ inline double local_minimum(const Particles &p, const NeighborList &list, const 
 
 // <grad phi>_i = (D0/n0) sum_j (phi_j - phi_hat_i) r_ij w(r_ij) / r_ij^2 (eq. 3) over
 // neighbours that carry pressure; phi_hat_i is phi_i (plain) or the minimum of phi over
-// i and those neighbours within re (local minimum form, repulsive). Takes the forms min,
-// plain and symmetric; cmps and gc have their own modules (conservative_gradient.hpp,
-// corrective_matrix.hpp).
+// i and those neighbours within re (local minimum form, repulsive); the symmetric form sums
+// phi_j + phi_i instead. These are the eq. 3 forms; cmps and gc have their own modules
+// (conservative_gradient.hpp, corrective_matrix.hpp), and a run reaches all five through
+// PressureGradient (pressure_gradient.hpp).
+using Eq3GradientFunction = void (*)(const Particles &, const NeighborList &, const double *phi, const MpsConstants &,
+                                     double *gx, double *gy);
+// The eq. 3 form `form` (min, plain or symmetric; any other form is plain, the sum cmps and
+// gc are built on) as one function, its pair term fixed at compile time.
+Eq3GradientFunction eq3_gradient_function(GradientForm form);
+// The same, the form named at each call (tests and tools; a step resolves it once).
 void compute_pressure_gradient(const Particles &p, const NeighborList &list, const double *phi,
                                const MpsConstants &c, GradientForm form, double *gx, double *gy);
 
