@@ -35,6 +35,9 @@ t_end = t_settle + 0.5              # average over the last 0.5 s (about 3 sqrt(
 out = run_case.run(args, "hydrostatic.yaml",
                    ["-d0", d0, "-tank_width", width, "-tank_height", 0.4, "-water_depth", h,
                     "-end_time", t_end, "-output_interval", 0.002, "-dt_max", 0.002,
+                    # its own tank and step: the case file's spacing cap (set for 0.5 m of water at
+                    # 5 mm) would lower the 2 ms this check was validated with
+                    "-dt_max_courant", 1.0,
                     "-pressure_probe", "%g,%g" % (width / 2, h / 2), "-probe_interval", 0.001], "hydrostatic")
 
 crit = run_case.Criteria(args)
