@@ -99,7 +99,10 @@ def main():
     # Theory first (a zero-step run prints and records it), so that the gauges and the end
     # time follow from the wavelength and celerity the wavemaker will make.
     base = ["-d0", d0, "-flume_depth", DEPTH, "-wave_height", H_WAVE, "-wave_period", T_WAVE,
-            "-flume_length", LENGTH, "-damping_length", DAMPING, "-dt_max", dt_max]
+            "-flume_length", LENGTH, "-damping_length", DAMPING, "-dt_max", dt_max,
+            # The check's step already follows d0 (0.2 s/m); the case file's spacing cap, set for
+            # its own 0.16 m depth, would sit just below it in this 0.2 m channel.
+            "-dt_max_courant", 0.6]
     out0 = run_case.run(args, "cnoidal_uniform.yaml", base + ["-max_steps", 0, "-output_interval", 0], "cnoidal_theory")
     th = json.load(open(os.path.join(out0, "summary.json")))["wave"]["theory"]
     L, C = th["wavelength"], th["celerity"]
