@@ -90,7 +90,9 @@ table = [
     ("ppe_2ranks", ["-ksp_max_it", "1", "-ksp_rtol", "1e-14"], 2, 1, "The pressure Poisson solve failed: DIVERGED_ITS"),
     ("dt_min", ["-courant", "0.001", "-dt_min", "0.0005"], 1, 6, "The time step collapsed"),
     # A 50 ms first step, past the spacing's cap as well, throws the column out at once.
-    ("left_domain", ["-dt_max", "0.05", "-dt_max_courant", "100", "-dt_min", "1e-9"], 1, 1, "A particle left the domain"),
+    # (-escaped_particles stop: the case file takes escaped water out of the run instead.)
+    ("left_domain", ["-dt_max", "0.05", "-dt_max_courant", "100", "-dt_min", "1e-9", "-escaped_particles", "stop"], 1, 1,
+     "A particle left the domain"),
     ("nan", ["-viscosity", "1e308"], 1, 2, "DIVERGED_NANORINF"),
 ]
 for name, opts, np, step, cause in table:

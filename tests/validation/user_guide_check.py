@@ -122,7 +122,7 @@ runs = [
     run("absorption", "paddle_absorption.yaml", ["-d0", 0.025, "-max_steps", 10, "-output_interval", 0.01]),
     # A first step of 50 ms throws the column out of the tank: the diagnostic file is written.
     run("failure", "dam_break.yaml", ["-d0", 0.01, "-max_steps", 5, "-dt_max", 0.05, "-dt_max_courant", 100,
-                                      "-dt_min", 1e-9], expect_ok=False),
+                                      "-dt_min", 1e-9, "-escaped_particles", "stop"], expect_ok=False),
 ]
 
 seen = set()
