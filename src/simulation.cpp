@@ -1,12 +1,9 @@
 #include "simulation.hpp"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <filesystem>
-#include <fstream>
 
 #include <sys/resource.h>
 
@@ -24,9 +21,9 @@
 #include "mps/dynamic_stabilization.hpp"
 #include "mps/particle_shifting.hpp"
 #include "mps/permeable_drag.hpp"
-#include "waves/cnoidal_wave.hpp"
-#include "waves/solitary_wave.hpp"
+#include "waves/make_wavemaker.hpp"
 #include "io/hdf5_particles.hpp"
+#include "io/run_summary.hpp"
 #include "io/xdmf_writer.hpp"
 
 namespace mpsflume {
@@ -35,17 +32,7 @@ namespace fs = std::filesystem;
 
 Simulation::Simulation() = default;
 
-Simulation::~Simulation() {
-  if (step_log_) fclose(step_log_);
-  if (gauge_csv_) fclose(gauge_csv_);
-  if (gauge_top_csv_) fclose(gauge_top_csv_);
-  if (gauge_column_csv_) fclose(gauge_column_csv_);
-  if (runup_csv_) fclose(runup_csv_);
-  if (breaker_csv_) fclose(breaker_csv_);
-  if (pressure_probe_csv_) fclose(pressure_probe_csv_);
-  if (overtopping_csv_) fclose(overtopping_csv_);
-  if (paddle_csv_) fclose(paddle_csv_);
-}
+Simulation::~Simulation() = default;
 
 PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_name) {
   PetscFunctionBeginUser;
@@ -169,45 +156,7 @@ PetscErrorCode Simulation::initialize() {
     if (wave_.type == "irregular") {
       PetscCall(make_irregular_wavemaker());
     } else if (wave_.type != "none") {
-      const double h = layout_.depth;
-      wave_height_local_ = wave_.height > 0 ? wave_.height
-                                            : shoal_offshore_height(wave_.height_offshore, wave_.period, h, mps_.gravity);
-      PetscCheck(wave_.allow_breaking || wave_height_local_ < 0.78 * h, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-                 "The wave height at the wavemaker, %g m, is above the breaking limit 0.78 h = %g m for -flume_depth %g m; "
-                 "lower -wave_height(_offshore), deepen the flume, or add -wave_allow_breaking",
-                 wave_height_local_, 0.78 * h, h);
-      try {
-        const WaveTheory theory = parse_wave_theory(wave_.type);
-        if (theory == WaveTheory::kRegular)
-          wavemaker_ = std::make_unique<PistonWavemaker>(
-              make_regular_wave(wave_height_local_, wave_.period, h, mps_.gravity, static_cast<int>(wave_.order)),
-              wave_.ramp_periods);
-        else
-          wavemaker_ = std::make_unique<PistonWavemaker>(theory, wave_height_local_, wave_.period, h, mps_.gravity,
-                                                         wave_.ramp_periods);
-        wavemaker_->set_paddle_gain(wave_.paddle_gain);
-      } catch (const std::exception &e) {
-        SETERRQ(comm_, PETSC_ERR_ARG_OUTOFRANGE, "Wavemaker: %s", e.what());
-      }
-      if (wave_.paddle_gain != 1.0)
-        PetscCall(PetscPrintf(comm_, "  paddle gain %.4g: the paddle moves %.4g times the theory's path\n",
-                              wave_.paddle_gain, wave_.paddle_gain));
-      std::string warning;
-      if (const CnoidalWave *cw = wavemaker_->cnoidal_wave()) {
-        warning = validity_warning(*cw);
-        PetscCall(PetscPrintf(comm_, "  cnoidal wave: H = %.4f m at h = %.4f m, T = %.3f s, L = %.4f m, C = %.4f m/s, Ursell %.1f, m = 1 - %.3e\n",
-                              cw->H, cw->h, cw->T, cw->L, cw->C, cw->ursell, cw->m1));
-      } else if (const SolitaryWave *sw = wavemaker_->solitary_wave()) {
-        warning = validity_warning(*sw);
-        PetscCall(PetscPrintf(comm_, "  solitary wave: H = %.4f m at h = %.4f m, stroke %.4f m\n", sw->H, sw->h, stroke(*sw)));
-      } else if (const RegularWave *rw = wavemaker_->regular_wave()) {
-        warning = validity_warning(*rw);
-        PetscCall(PetscPrintf(comm_, "  regular wave (order %d, %s): H = %.4f m at h = %.4f m, T = %.3f s, L = %.4f m, C = %.4f m/s, kh = %.3f, H/L = %.4f (Miche limit %.4f), Ursell %.1f, stroke S = %.4f m, second-order paddle term %.3e m\n",
-                              rw->order, rw->order == 1 ? "Airy" : "second-order Stokes", rw->H, rw->h, rw->T, rw->L,
-                              rw->C, rw->kh, rw->steepness, rw->breaking_steepness, rw->ursell, rw->stroke,
-                              rw->paddle_second));
-      }
-      if (!warning.empty()) PetscCall(PetscPrintf(comm_, "  WARNING: %s\n", warning.c_str()));
+      PetscCall(make_flume_wavemaker(comm_, wave_, layout_.depth, mps_.gravity, &wavemaker_, &wave_height_local_));
     }
     if (absorption_.mode == "linear") {
       // A paddle that only absorbs still needs a (motionless) target path to correct.
@@ -615,29 +564,29 @@ PetscErrorCode Simulation::record_probes() {
   next_probe_ = advance_schedule(next_probe_, probe_interval_, t_ + 1e-12);
   PetscCall(record_pressure_probes());
   if (!gauge_x_.empty()) {
-    const auto write_row = [&](FILE *f, const std::vector<double> &level) {
-      if (rank_ != 0 || !f) return;
-      fprintf(f, "%.6f", t_);
-      for (double y : level) fprintf(f, ",%.6g", y - still_level_);
-      fprintf(f, "\n");
+    std::vector<double> row(1 + gauge_x_.size());
+    const auto write_row = [&](CsvTable &table, const std::vector<double> &level) -> PetscErrorCode {
+      row[0] = t_;
+      for (std::size_t k = 0; k < level.size(); ++k) row[k + 1] = level[k] - still_level_;
+      return table.append(row);
     };
     // 0 fluid_fraction, 1 column_volume, 2 top_particle, 3 all (-gauge_reading).
     if (gauge_reading_ != 2) {
       const bool column = gauge_reading_ == 1 || gauge_reading_ == 3;
       PetscCall(measure_water_level(comm_, p_, gauge_x_, gauge_floor_, mps_.d0, gauge_window_ * mps_.d0, gauge_eta_,
                                     column ? &gauge_column_eta_ : nullptr));
-      if (column) write_row(gauge_reading_ == 1 ? gauge_csv_ : gauge_column_csv_, gauge_column_eta_);
-      if (gauge_reading_ != 1) write_row(gauge_csv_, gauge_eta_);
+      if (column) PetscCall(write_row(gauge_reading_ == 1 ? gauge_csv_ : gauge_column_csv_, gauge_column_eta_));
+      if (gauge_reading_ != 1) PetscCall(write_row(gauge_csv_, gauge_eta_));
     }
     if (gauge_reading_ >= 2) {
       PetscCall(measure_surface_elevation(comm_, p_, gauge_x_, mps_.d0, gauge_top_eta_, flume ? &layout_ : nullptr));
-      write_row(gauge_reading_ == 2 ? gauge_csv_ : gauge_top_csv_, gauge_top_eta_);
+      PetscCall(write_row(gauge_reading_ == 2 ? gauge_csv_ : gauge_top_csv_, gauge_top_eta_));
     }
   }
   if (!flume) PetscFunctionReturn(0);
-  if (rank_ == 0 && paddle_csv_)
-    fprintf(paddle_csv_, "%.6f,%.9g,%.9g,%.6g,%.6g\n", t_, paddle_position(t_), wavemaker_->position(t_),
-            paddle_eta_measured_, paddle_eta_target_);
+  // Open only with an absorber, and so only with a wavemaker_ to read.
+  if (paddle_csv_.is_open())
+    PetscCall(paddle_csv_.append({t_, paddle_position(t_), wavemaker_->position(t_), paddle_eta_measured_, paddle_eta_target_}));
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   Shoreline shore{nan, nan, nan, nan};
   if (layout_.slope > 0)
@@ -653,20 +602,16 @@ PetscErrorCode Simulation::record_probes() {
     max_runup_time_ = t_;
     max_runup_x_ = shore.body_x;
   }
-  if (rank_ == 0 && runup_csv_)
-    fprintf(runup_csv_, "%.6f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", t_, shore.body_x, shore.body_y, r, shore.film_x,
-            shore.film_y, shore.film_y - layout_.depth);
+  PetscCall(runup_csv_.append({t_, shore.body_x, shore.body_y, r, shore.film_x, shore.film_y, shore.film_y - layout_.depth}));
   if (layout_.crest) {
     const double q = overtopping_.sample(t_);
-    if (rank_ == 0 && overtopping_csv_)
-      fprintf(overtopping_csv_, "%.6f,%.9g,%.9g\n", t_, overtopping_.volume_per_width(), q);
+    PetscCall(overtopping_csv_.append({t_, overtopping_.volume_per_width(), q}));
   }
   BreakerObservation b;
   PetscCall(breaker_.observe(comm_, p_, t_, wavemaker_ ? paddle_position(t_) : 0.0, &b));
-  if (rank_ == 0 && breaker_csv_)
-    fprintf(breaker_csv_, "%.6f,%lld,%.6g,%.6g,%lld,%.6g,%.6g,%lld,%lld\n", t_, (long long)b.covered_air_cells, b.tip_x,
-            b.tip_y, (long long)b.pocket_cells, b.pocket_front_x, b.pocket_y, (long long)b.splash_particles,
-            (long long)b.body_cells);
+  PetscCall(breaker_csv_.append({t_, static_cast<double>(b.covered_air_cells), b.tip_x, b.tip_y,
+                                  static_cast<double>(b.pocket_cells), b.pocket_front_x, b.pocket_y,
+                                  static_cast<double>(b.splash_particles), static_cast<double>(b.body_cells)}));
   PetscFunctionReturn(0);
 }
 
@@ -674,11 +619,9 @@ PetscErrorCode Simulation::record_pressure_probes() {
   PetscFunctionBeginUser;
   if (pressure_probe_xy_.empty()) PetscFunctionReturn(0);
   PetscCall(measure_pressure_probes(comm_, p_, pressure_probe_xy_, c_.re_density, probe_pressure_));
-  if (rank_ == 0 && pressure_probe_csv_) {
-    fprintf(pressure_probe_csv_, "%.9g", t_);
-    for (double v : probe_pressure_) fprintf(pressure_probe_csv_, ",%.9g", v);
-    fprintf(pressure_probe_csv_, "\n");
-  }
+  std::vector<double> row(1, t_);
+  row.insert(row.end(), probe_pressure_.begin(), probe_pressure_.end());
+  PetscCall(pressure_probe_csv_.append(row));
   PetscFunctionReturn(0);
 }
 
@@ -1013,11 +956,12 @@ PetscErrorCode Simulation::write_step_log() {
     local[2] += mass * mps_.gravity * p_.y[i];
   }
   PetscCallMPI(MPI_Reduce(local, global, 3, MPI_DOUBLE, MPI_SUM, 0, comm_));
-  if (rank_ == 0 && step_log_) {
-    fprintf(step_log_, "%" PetscInt_FMT ",%.9g,%.6g,%" PetscInt_FMT ",%.6g,%lld,%.4f,%.9g,%.9g,%lld\n", step_, t_,
-            dt_, stats_.last_ppe_iterations, stats_.max_speed, (long long)std::llround(global[0]),
-            MPI_Wtime() - stats_.wall_start, global[1], global[2], (long long)escaped_this_step_);
-    if (step_ % 100 == 0) fflush(step_log_);
+  if (rank_ == 0) {
+    PetscCall(step_log_.append({static_cast<double>(step_), t_, dt_, static_cast<double>(stats_.last_ppe_iterations),
+                                stats_.max_speed, static_cast<double>(std::llround(global[0])),
+                                MPI_Wtime() - stats_.wall_start, global[1], global[2],
+                                static_cast<double>(escaped_this_step_)}));
+    if (step_ % 100 == 0) step_log_.flush();
   }
   PetscFunctionReturn(0);
 }
@@ -1038,18 +982,17 @@ PetscErrorCode Simulation::print_progress() {
 
 PetscErrorCode Simulation::write_summary() {
   PetscFunctionBeginUser;
-  const double wall = MPI_Wtime() - stats_.wall_start;
-  std::int64_t by_kind_local[kNumKinds] = {0}, by_kind[kNumKinds] = {0};
+  RunSummary s;
+  s.wall_time = MPI_Wtime() - stats_.wall_start;
+  std::int64_t by_kind_local[kNumKinds] = {0};
   for (std::size_t i = 0; i < p_.n_owned; ++i) ++by_kind_local[p_.kind[i]];
-  PetscCallMPI(MPI_Reduce(by_kind_local, by_kind, kNumKinds, MPI_INT64_T, MPI_SUM, 0, comm_));
-
+  PetscCallMPI(MPI_Reduce(by_kind_local, s.particles_by_kind, kNumKinds, MPI_INT64_T, MPI_SUM, 0, comm_));
   // Per-phase seconds over the time loop, max over ranks (the slowest rank sets the pace).
   const std::pair<const char *, PetscLogEvent> phases[] = {
       {"migrate", ev_.migrate},     {"ghosts", ev_.ghosts},           {"neighbor_search", ev_.neighbors},
       {"explicit", ev_.explicit_stage}, {"number_density", ev_.number_density}, {"assemble", ev_.assemble},
       {"ppe_setup", ev_.ppe_setup}, {"ppe_solve", ev_.ppe_solve},     {"correct", ev_.correct},
       {"output", ev_.output},       {"rebalance", ev_.balance}};
-  nlohmann::json phase_seconds = nlohmann::json::object();
   for (const auto &[name, event] : phases) {
     double local = 0.0;
     for (PetscLogStage stage : {ev_.stage_setup, ev_.stage_loop, ev_.stage_output}) {
@@ -1059,171 +1002,74 @@ PetscErrorCode Simulation::write_summary() {
     }
     double global = 0.0;
     PetscCallMPI(MPI_Reduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, 0, comm_));
-    phase_seconds[name] = global;
+    s.phase_seconds.emplace_back(name, global);
   }
-  double final_imbalance = 1.0;
-  PetscCall(decomp_.imbalance_global(p_, &final_imbalance));
+  PetscCall(decomp_.imbalance_global(p_, &s.imbalance_final));
   std::int64_t reflections = 0;
   PetscCallMPI(MPI_Reduce(&wall_reflections_, &reflections, 1, MPI_INT64_T, MPI_SUM, 0, comm_));
   // Peak resident memory of each rank (Linux reports ru_maxrss in KiB), summed and max.
   struct rusage usage = {};
   getrusage(RUSAGE_SELF, &usage);
   const double rss_local = 1024.0 * static_cast<double>(usage.ru_maxrss);
-  double rss_sum = 0.0, rss_max = 0.0;
-  PetscCallMPI(MPI_Reduce(&rss_local, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, 0, comm_));
-  PetscCallMPI(MPI_Reduce(&rss_local, &rss_max, 1, MPI_DOUBLE, MPI_MAX, 0, comm_));
+  PetscCallMPI(MPI_Reduce(&rss_local, &s.peak_memory_sum, 1, MPI_DOUBLE, MPI_SUM, 0, comm_));
+  PetscCallMPI(MPI_Reduce(&rss_local, &s.peak_memory_max, 1, MPI_DOUBLE, MPI_MAX, 0, comm_));
+
+  s.case_name = case_name_;
+  s.case_type = case_type_;
+  s.stopped_on_signal = stopped_on_signal_;
+  if (stopped_on_signal_) s.signal = stop_signal_received();
+  s.checkpoint = last_checkpoint_;
+  s.restarts = restarts_;
+  if (restarted_) s.restarted_from = RunSummary::Restart{ckpt_.restart, restart_state_.step, restart_state_.time};
+  s.steps = stats_.steps = step_;
+  s.simulated_time = t_;
+  s.ranks = size_;
+  s.ppe_iterations_sum = stats_.ppe_iterations_sum;
+  s.ppe_iterations_max = stats_.ppe_iterations_max;
+  s.outputs = stats_.outputs;
+  s.d0 = mps_.d0;
+  s.escape_policy = escape_policy_;
+  s.escaped = escaped_;
+  if (case_type_ == "flume") {
+    RunSummary::Flume &fl = s.flume.emplace();
+    fl.layout = layout_;
+    if (max_runup_ > -1e299) fl.max_runup = RunSummary::MaxRunup{max_runup_, max_runup_time_, max_runup_x_};
+    fl.breaker = {breaker_.events(), breaker_.cell(), breaker_window_, breaker_.min_cells(), breaker_.pocket_probes()};
+    fl.wall_reflections = reflections;
+    if (layout_.crest)
+      fl.overtopping = RunSummary::Overtopping{overtopping_.state(), overtopping_.volume_per_width(),
+                                               overtopping_.mean_discharge(t_)};
+    if (absorber_) {
+      fl.absorption = absorption_;
+      fl.paddle_final_correction = absorber_->displacement();
+    }
+    if (wavemaker_)
+      fl.wave = RunSummary::Wave{wave_.type, wave_height_local_, wave_.type == "irregular" ? wave_.tp : wave_.period,
+                                 wave_.paddle_gain, wavemaker_.get()};
+  }
+  if (case_type_ == "drop") s.drop = drop_;
+  if (case_type_ == "standing_wave") {
+    const double length = std::llround(tank_.tank_width / mps_.d0) * mps_.d0;
+    const double depth = std::llround(tank_.water_depth / mps_.d0) * mps_.d0;
+    s.standing_wave = RunSummary::StandingWave{standing_wave_, length, depth,
+                                               standing_wave_theory(length, depth, standing_wave_.mode, mps_.gravity)};
+  }
+  if (!gauge_x_.empty())
+    s.gauges = RunSummary::Gauges{
+        gauge_x_, gauge_reading_ == 1 ? "column_volume" : (gauge_reading_ == 2 ? "top_particle" : "fluid_fraction"),
+        gauge_window_, still_level_};
+  s.balance_threshold = decomp_params_.balance_threshold;
+  s.rebalances = decomp_.stats().history;
+
   // Rank 0 writes the file; all ranks then leave with its status, so that a failed write
   // ends the run with the same error on every rank.
-  auto write_on_root = [&]() -> PetscErrorCode {
-    PetscFunctionBeginUser;
-    if (step_log_) fflush(step_log_);
-    if (runup_csv_) fflush(runup_csv_);
-    if (gauge_csv_) fflush(gauge_csv_);
-    if (gauge_top_csv_) fflush(gauge_top_csv_);
-    if (gauge_column_csv_) fflush(gauge_column_csv_);
-    if (breaker_csv_) fflush(breaker_csv_);
-    if (pressure_probe_csv_) fflush(pressure_probe_csv_);
-    if (overtopping_csv_) fflush(overtopping_csv_);
-    if (paddle_csv_) fflush(paddle_csv_);
-    std::int64_t total = 0;
-    for (auto k : by_kind) total += k;
-    nlohmann::json j;
-    j["case"] = case_name_;
-    j["case_type"] = case_type_;
-    j["version"] = MPSFLUME_VERSION;
-    j["status"] = stopped_on_signal_ ? "checkpointed_on_signal" : "completed";
-    j["checkpoint"] = last_checkpoint_.empty() ? nlohmann::json(nullptr) : nlohmann::json(last_checkpoint_);
-    j["restarts"] = restarts_;
-    if (restarted_) j["restarted_from"] = {{"file", ckpt_.restart}, {"step", restart_state_.step}, {"time", restart_state_.time}};
-    if (stopped_on_signal_) j["signal"] = stop_signal_received();
-    j["steps"] = stats_.steps = step_;
-    j["simulated_time"] = t_;
-    j["wall_time"] = wall;
-    j["phase_seconds"] = phase_seconds;
-    j["particles"] = {{"total", total},          {"fluid", by_kind[kFluid]},
-                      {"wall", by_kind[kWall]},  {"dummy", by_kind[kDummy]},
-                      {"wavemaker_wall", by_kind[kWavemakerWall]}, {"wavemaker_dummy", by_kind[kWavemakerDummy]}};
-    j["ranks"] = size_;
-    j["ppe_iterations"] = {{"mean", step_ > 0 ? static_cast<double>(stats_.ppe_iterations_sum) / step_ : 0.0},
-                           {"max", stats_.ppe_iterations_max}};
-    j["microseconds_per_particle_step"] = (step_ > 0 && total > 0) ? 1e6 * wall / (static_cast<double>(step_) * total) : 0.0;
-    j["peak_memory_bytes"] = {{"sum_over_ranks", rss_sum}, {"max_rank", rss_max}};
-    j["peak_memory_bytes_per_particle"] = total > 0 ? rss_sum / static_cast<double>(total) : 0.0;
-    j["outputs"] = stats_.outputs;
-    j["d0"] = mps_.d0;
-    nlohmann::json first = nlohmann::json::array();
-    for (const EscapedParticle &e : escaped_.first)
-      first.push_back({{"time", e.time}, {"id", e.id}, {"x", e.x}, {"y", e.y}});
-    j["escaped_particles"] = {{"policy", escape_policy_ == EscapePolicy::kRemove ? "remove" : "stop"},
-                              {"removed", escaped_.removed}, {"first", first}};
-    if (case_type_ == "flume") {
-      j["flume"] = {{"still_water_depth", layout_.depth}, {"x_toe", layout_.x_toe}, {"slope", layout_.slope},
-                    {"permeable_thickness", layout_.permeable ? layout_.permeable_thickness : 0.0}};
-      if (max_runup_ > -1e299)
-        j["max_runup"] = {{"elevation", max_runup_}, {"time", max_runup_time_}, {"shoreline_x", max_runup_x_}};
-      const BreakerEvents &be = breaker_.events();
-      nlohmann::json br = {{"plunging", be.jet && be.touchdown}, {"jet", be.jet}, {"touchdown", be.touchdown},
-                           {"cell", breaker_.cell()}, {"min_cells", breaker_.min_cells()}, {"window", breaker_window_},
-                           {"pocket_probes", breaker_.pocket_probes()},
-                           {"max_splash_particles", be.max_splash_particles}, {"max_splash_time", be.max_splash_time}};
-      if (be.jet) br["jet_emission"] = {{"time", be.jet_time}, {"x", be.jet_x}, {"y", be.jet_y}};
-      if (be.first_jet) br["first_overhang"] = {{"time", be.first_jet_time}, {"x", be.first_jet_x}, {"y", be.first_jet_y}};
-      nlohmann::json overhangs = nlohmann::json::array();
-      for (std::size_t k = 0; k < be.overhang_time.size(); ++k)
-        overhangs.push_back({{"time", be.overhang_time[k]}, {"x", be.overhang_x[k]}, {"y", be.overhang_y[k]}});
-      br["overhangs"] = overhangs;
-      if (be.touchdown) br["jet_touchdown"] = {{"time", be.touchdown_time}, {"x", be.touchdown_x}, {"y", be.touchdown_y}};
-      j["breaker"] = br;
-      j["wall_reflections"] = reflections;
-      if (layout_.crest) {
-        const OvertoppingState &o = overtopping_.state();
-        j["overtopping"] = {{"crest_height", layout_.crest_y - layout_.depth}, {"crest_width", layout_.x_crest_land - layout_.x_crest},
-                            {"crest_x", layout_.x_crest}, {"crest_x_landward", layout_.x_crest_land},
-                            {"volume_per_width", overtopping_.volume_per_width()}, {"particles", o.particles},
-                            {"mean_discharge", overtopping_.mean_discharge(t_)},
-                            {"window", o.first_time >= 0 ? nlohmann::json::array({o.first_time, t_}) : nlohmann::json(nullptr)}};
-      }
-      if (absorber_)
-        j["paddle_absorption"] = {{"mode", absorption_.mode}, {"filter_time", absorption_.filter_time},
-                                  {"mean_time", absorption_.mean_time},
-                                  {"drift_time", absorption_.drift_time}, {"gauge_offset", absorption_.gauge_offset},
-                                  {"gain", absorption_.gain},
-                                  {"final_correction", absorber_->displacement()}};
-      if (wavemaker_) {
-        // The theory's numbers, so post-processing compares against exactly what was made.
-        j["wave"] = {{"type", wave_.type}, {"height_local", wave_height_local_},
-                     {"period", wave_.type == "irregular" ? wave_.tp : wave_.period}};
-        // Only a calibrated paddle says so: the summary of a default run keeps its keys.
-        if (wave_.paddle_gain != 1.0) j["wave"]["paddle_gain"] = wave_.paddle_gain;
-        if (const CnoidalWave *cw = wavemaker_->cnoidal_wave())
-          j["wave"]["theory"] = {{"celerity", cw->C}, {"wavelength", cw->L}, {"crest_elevation", cw->eta_crest},
-                                 {"trough_elevation", cw->eta_trough}, {"ursell", cw->ursell}, {"m", cw->m},
-                                 {"one_minus_m", cw->m1}, {"depth", cw->h}};
-        else if (const SolitaryWave *sw = wavemaker_->solitary_wave())
-          j["wave"]["theory"] = {{"celerity", sw->c}, {"stroke", stroke(*sw)}, {"depth", sw->h}};
-        else if (const IrregularWave *iw = wavemaker_->irregular_wave()) {
-          const IrregularWaveSpec &sp = iw->spec();
-          // density_scale: S(f) = density_scale * shape(f) (irregular_wave.hpp), the target the
-          // spectrum plots compare against.
-          j["wave"]["theory"] = {{"spectrum", to_string(sp.spectrum)}, {"hm0", sp.hm0}, {"tp", sp.tp},
-                                 {"gamma", iw->gamma()},
-                                 {"seed", sp.seed}, {"components", sp.components},
-                                 {"f_min", kBandLow * iw->fp()}, {"f_max", kBandHigh * iw->fp()}, {"df", iw->df()},
-                                 {"density_scale", iw->density_scale()},
-                                 {"dropped_fraction", iw->dropped_fraction()}, {"kp_h", iw->kp_h()},
-                                 {"significant_stroke", iw->significant_stroke()}, {"depth", iw->depth()},
-                                 {"ramp_periods", sp.ramp_periods}};
-          // The component table itself, so that post-processing can rebuild the target
-          // surface eta(x, t) = sum a cos(omega t + phase - k x) at a gauge.
-          nlohmann::json f = nlohmann::json::array(), a = f, k = f, phase = f;
-          for (const WaveComponent &c : iw->components()) {
-            f.push_back(c.f);
-            a.push_back(c.amplitude);
-            k.push_back(c.k);
-            phase.push_back(c.phase);
-          }
-          j["wave"]["components"] = {{"f", f}, {"amplitude", a}, {"k", k}, {"phase", phase}};
-        }
-        else if (const RegularWave *rw = wavemaker_->regular_wave())
-          j["wave"]["theory"] = {{"order", rw->order}, {"celerity", rw->C}, {"wavelength", rw->L}, {"kh", rw->kh},
-                                 {"stroke", rw->stroke}, {"paddle_second", rw->paddle_second}, {"a2", rw->a2},
-                                 {"ursell", rw->ursell}, {"depth", rw->h}};
-      }
-    }
-    if (case_type_ == "drop") j["drop"] = {{"radius", drop_.radius}, {"strain_rate", drop_.strain_rate}};
-    if (case_type_ == "standing_wave") {
-      const double length = std::llround(tank_.tank_width / mps_.d0) * mps_.d0;
-      const double depth = std::llround(tank_.water_depth / mps_.d0) * mps_.d0;
-      const StandingWaveTheory th = standing_wave_theory(length, depth, standing_wave_.mode, mps_.gravity);
-      j["standing_wave"] = {{"amplitude", standing_wave_.amplitude}, {"mode", standing_wave_.mode},
-                            {"length", length}, {"depth", depth}, {"k", th.k}, {"omega", th.omega},
-                            {"period", th.period}, {"wavelength", th.wavelength}};
-    }
-    if (!gauge_x_.empty())
-      j["gauges"] = {{"x", gauge_x_}, {"reading", gauge_reading_ == 1 ? "column_volume" : (gauge_reading_ == 2 ? "top_particle" : "fluid_fraction")},
-                     {"window", gauge_window_}, {"still_level", still_level_}};
-    nlohmann::json rebalances = nlohmann::json::array();
-    for (const auto &r : decomp_.stats().history)
-      rebalances.push_back({{"step", r.step}, {"imbalance_before", r.imbalance_before},
-                            {"imbalance_after", r.imbalance_after}, {"moved", r.moved_global}});
-    j["decomposition"] = {{"balance_threshold", decomp_params_.balance_threshold},
-                          {"imbalance_final", final_imbalance},
-                          {"rebalances", rebalances}};
-    const fs::path path = fs::path(out_.output_dir) / "summary.json";
-    const fs::path tmp = fs::path(out_.output_dir) / "summary.json.tmp";
-    {
-      std::ofstream f(tmp);
-      f << j.dump(2) << "\n";
-      PetscCheck(f.good(), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot write %s", tmp.c_str());
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot rename %s to %s", tmp.c_str(), path.c_str());
-    PetscCall(PetscPrintf(PETSC_COMM_SELF, "Done: %" PetscInt_FMT " steps to t = %.4f s in %.2f s wall; summary in %s\n", step_,
-                          t_, wall, path.c_str()));
-    PetscFunctionReturn(0);
-  };
-  const PetscErrorCode written = rank_ == 0 ? write_on_root() : 0;
+  PetscErrorCode written = 0;
+  if (rank_ == 0) {
+    for (CsvTable *table : {&step_log_, &runup_csv_, &gauge_csv_, &gauge_top_csv_, &gauge_column_csv_, &breaker_csv_,
+                            &pressure_probe_csv_, &overtopping_csv_, &paddle_csv_})
+      table->flush();
+    written = write_run_summary(out_.output_dir, s);
+  }
   int failed = -1;
   PetscCall(first_failed_rank(comm_, written, &failed));
   PetscCheck(failed < 0, comm_, PETSC_ERR_FILE_WRITE,

@@ -22,6 +22,7 @@
 #include "core/params.hpp"
 #include "core/particles.hpp"
 #include "io/checkpoint.hpp"
+#include "io/csv_table.hpp"
 #include "mps/cell_order.hpp"
 #include "mps/free_surface.hpp"
 #include "mps/neighbor_grid.hpp"
@@ -118,6 +119,8 @@ class Simulation {
   PetscErrorCode record_pressure_probes();
 
   PetscErrorCode prepare_output_dir();
+  // The CSV series open on rank 0 only (the other ranks' tables take rows as no-ops), afresh or,
+  // continuing a run in place, at the sizes its checkpoint recorded.
   PetscErrorCode open_csv_series(bool continue_series);
   PetscErrorCode open_csv_series_on_root(bool continue_series);  // rank 0's part of open_csv_series
   // Checkpoint and restart (simulation_checkpoint.cpp).
@@ -128,6 +131,7 @@ class Simulation {
   RunState make_run_state();
   PetscErrorCode write_output();
   PetscErrorCode write_step_log();
+  // Collective: gathers the RunSummary over the ranks; rank 0 writes summary.json from it.
   PetscErrorCode write_summary();
   PetscErrorCode print_progress();
   PetscErrorCode max_speed_global(double *value) const;
@@ -152,7 +156,7 @@ class Simulation {
   std::unique_ptr<PaddleAbsorber> absorber_;  // only with -paddle_absorption linear
   std::vector<double> paddle_gauge_x_, paddle_gauge_eta_;
   double paddle_eta_measured_ = 0.0, paddle_eta_target_ = 0.0;  // at the last observation (m)
-  FILE *paddle_csv_ = nullptr;
+  CsvTable paddle_csv_;
   std::vector<double> gauge_x_;
   std::vector<double> gauge_eta_, gauge_top_eta_;
   std::vector<double> gauge_floor_;  // the impermeable bottom under each gauge (m)
@@ -164,13 +168,13 @@ class Simulation {
   std::vector<double> gauge_column_eta_;
   double gauge_window_ = 2.0;         // -gauge_window, the fraction's window radius [d0]
   PetscInt runup_body_layers_ = 2;    // -runup_body_layers
-  FILE *gauge_top_csv_ = nullptr, *gauge_column_csv_ = nullptr;
+  CsvTable gauge_top_csv_, gauge_column_csv_;
   std::vector<double> pressure_probe_xy_;  // x1, y1, x2, y2, ... (m)
   std::vector<double> probe_pressure_;     // the last sample of each pressure probe (Pa)
-  FILE *pressure_probe_csv_ = nullptr;
+  CsvTable pressure_probe_csv_;
   double probe_interval_ = 0.01, next_probe_ = 0.0;
   double max_runup_ = -1e300, max_runup_time_ = 0.0, max_runup_x_ = 0.0;
-  FILE *gauge_csv_ = nullptr, *runup_csv_ = nullptr, *breaker_csv_ = nullptr;
+  CsvTable gauge_csv_, runup_csv_, breaker_csv_;
   BreakerDetector breaker_;
   PetscBool wall_reflection_ = PETSC_TRUE;
   std::int64_t wall_reflections_ = 0;  // owned particles put back, summed over steps
@@ -185,7 +189,7 @@ class Simulation {
   std::int64_t escaped_this_step_ = 0;              // global
   std::vector<EscapedParticle> escaped_local_, escaped_step_;
   OvertoppingMeter overtopping_;                    // flume with a crest only
-  FILE *overtopping_csv_ = nullptr;
+  CsvTable overtopping_csv_;
   MpsConstants c_;
   // The Poisson source of -ppe_source, chosen once in read_options, and what it reads.
   PpeSourceFunction ppe_source_ = nullptr;
@@ -208,7 +212,7 @@ class Simulation {
   PpeSolver ppe_;
   PpeSolveStats solve_stats_;
   std::unique_ptr<XdmfWriter> xdmf_;
-  FILE *step_log_ = nullptr;
+  CsvTable step_log_;
 
   // Scratch arrays reused every step (no allocation in the loop once sized).
   std::vector<double> lap_u_, lap_v_, grad_x_, grad_y_, div_, n_start_, drag_x_, drag_y_;

@@ -13,40 +13,6 @@ namespace mpsflume {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// Rank 0 only. `bytes` >= 0 continues the file as it was at the checkpoint (rows written
-// after it are cut off); otherwise the file is started afresh with its header.
-PetscErrorCode open_series(const fs::path &path, std::int64_t bytes, const std::string &header, FILE **file) {
-  PetscFunctionBeginUser;
-  std::error_code ec;
-  if (bytes >= 0 && fs::exists(path, ec)) {
-    const auto size = fs::file_size(path, ec);
-    PetscCheck(!ec && size >= static_cast<std::uintmax_t>(bytes), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-               "%s is shorter than the %lld bytes it had at the checkpoint, so it was changed since; move it away "
-               "to continue without its earlier rows",
-               path.c_str(), static_cast<long long>(bytes));
-    fs::resize_file(path, static_cast<std::uintmax_t>(bytes), ec);
-    PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot truncate %s: %s", path.c_str(), ec.message().c_str());
-    *file = fopen(path.c_str(), "a");
-    PetscCheck(*file, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s for appending", path.c_str());
-    PetscFunctionReturn(0);
-  }
-  *file = fopen(path.c_str(), "w");
-  PetscCheck(*file, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s for writing", path.c_str());
-  fputs(header.c_str(), *file);
-  PetscFunctionReturn(0);
-}
-
-// Rank 0 only: the current size of a series, after flushing what the stream still holds.
-std::int64_t series_bytes(FILE *f) {
-  if (!f) return -1;
-  fflush(f);
-  return static_cast<std::int64_t>(ftell(f));
-}
-
-}  // namespace
-
 PetscErrorCode Simulation::open_csv_series(bool continue_series) {
   PetscFunctionBeginUser;
   const PetscErrorCode opened = rank_ == 0 ? open_csv_series_on_root(continue_series) : 0;
@@ -62,48 +28,58 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
   PetscFunctionBeginUser;
   const fs::path dir(out_.output_dir);
   const RunState &r = restart_state_;
-  PetscCall(open_series(dir / "step_log.csv", continue_series ? r.step_log_bytes : -1,
-                        "step,time,dt,ppe_iterations,max_velocity,particles,wall_time,kinetic_energy,potential_energy,escaped\n", &step_log_));
+  // The size each series had at the checkpoint when this run continues one, else -1: afresh.
+  const auto at = [continue_series](std::int64_t bytes) { return continue_series ? bytes : std::int64_t{-1}; };
+  const CsvNumber fixed6 = CsvNumber::fixed(6), g6 = CsvNumber::general(6), g9 = CsvNumber::general(9),
+                  count = CsvNumber::integer();
+  PetscCall(step_log_.open(dir / "step_log.csv",
+                           {{"step", count}, {"time", g9}, {"dt", g6}, {"ppe_iterations", count}, {"max_velocity", g6},
+                            {"particles", count}, {"wall_time", CsvNumber::fixed(4)}, {"kinetic_energy", g9},
+                            {"potential_energy", g9}, {"escaped", count}},
+                           at(r.step_log_bytes)));
   if (!gauge_x_.empty()) {
-    std::string header = "time";
-    char column[64];
+    std::vector<CsvColumn> columns{{"time", fixed6}};
+    char name[64];
     for (double x : gauge_x_) {
-      snprintf(column, sizeof column, ",eta_x%.4g", x);
-      header += column;
+      snprintf(name, sizeof name, "eta_x%.4g", x);
+      columns.push_back({name, g6});
     }
-    PetscCall(open_series(dir / "gauges.csv", continue_series ? r.gauges_bytes : -1, header + "\n", &gauge_csv_));
+    PetscCall(gauge_csv_.open(dir / "gauges.csv", columns, at(r.gauges_bytes)));
     if (gauge_reading_ == 3) {
-      PetscCall(open_series(dir / "gauges_top_particle.csv", continue_series ? r.gauges_top_bytes : -1, header + "\n",
-                            &gauge_top_csv_));
-      PetscCall(open_series(dir / "gauges_column_volume.csv", continue_series ? r.gauges_column_bytes : -1,
-                            header + "\n", &gauge_column_csv_));
+      PetscCall(gauge_top_csv_.open(dir / "gauges_top_particle.csv", columns, at(r.gauges_top_bytes)));
+      PetscCall(gauge_column_csv_.open(dir / "gauges_column_volume.csv", columns, at(r.gauges_column_bytes)));
     }
   }
   if (case_type_ == "flume") {
     // shoreline_*: the water body's end (-runup_body_layers deep); film_*: the tip of any
     // water on the bed, a film stranded by the backwash included.
-    PetscCall(open_series(dir / "runup.csv", continue_series ? r.runup_bytes : -1,
-                          "time,shoreline_x,shoreline_y,runup,film_x,film_y,film_runup\n", &runup_csv_));
-    PetscCall(open_series(dir / "breaker.csv", continue_series ? r.breaker_bytes : -1,
-                          "time,covered_air_cells,jet_tip_x,jet_tip_y,pocket_cells,pocket_front_x,pocket_y,"
-                          "splash_particles,body_cells\n",
-                          &breaker_csv_));
+    PetscCall(runup_csv_.open(dir / "runup.csv",
+                              {{"time", fixed6}, {"shoreline_x", g6}, {"shoreline_y", g6}, {"runup", g6},
+                               {"film_x", g6}, {"film_y", g6}, {"film_runup", g6}},
+                              at(r.runup_bytes)));
+    PetscCall(breaker_csv_.open(dir / "breaker.csv",
+                                {{"time", fixed6}, {"covered_air_cells", count}, {"jet_tip_x", g6}, {"jet_tip_y", g6},
+                                 {"pocket_cells", count}, {"pocket_front_x", g6}, {"pocket_y", g6},
+                                 {"splash_particles", count}, {"body_cells", count}},
+                                at(r.breaker_bytes)));
     if (layout_.crest)
-      PetscCall(open_series(dir / "overtopping.csv", continue_series ? r.overtopping_bytes : -1,
-                            "time,volume_per_width,discharge\n", &overtopping_csv_));
+      PetscCall(overtopping_csv_.open(dir / "overtopping.csv",
+                                      {{"time", fixed6}, {"volume_per_width", g9}, {"discharge", g9}},
+                                      at(r.overtopping_bytes)));
     if (absorber_)
-      PetscCall(open_series(dir / "paddle.csv", continue_series ? r.paddle_bytes : -1,
-                            "time,X,X_target,eta_measured,eta_target\n", &paddle_csv_));
+      PetscCall(paddle_csv_.open(dir / "paddle.csv",
+                                 {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6},
+                                  {"eta_target", g6}},
+                                 at(r.paddle_bytes)));
   }
   if (!pressure_probe_xy_.empty()) {
-    std::string header = "time";
-    char column[96];
+    std::vector<CsvColumn> columns{{"time", g9}};
+    char name[96];
     for (std::size_t k = 0; k < pressure_probe_xy_.size() / 2; ++k) {
-      snprintf(column, sizeof column, ",p_x%.4g_y%.4g", pressure_probe_xy_[2 * k], pressure_probe_xy_[2 * k + 1]);
-      header += column;
+      snprintf(name, sizeof name, "p_x%.4g_y%.4g", pressure_probe_xy_[2 * k], pressure_probe_xy_[2 * k + 1]);
+      columns.push_back({name, g9});
     }
-    PetscCall(open_series(dir / "pressure_probes.csv", continue_series ? r.pressure_probes_bytes : -1, header + "\n",
-                          &pressure_probe_csv_));
+    PetscCall(pressure_probe_csv_.open(dir / "pressure_probes.csv", columns, at(r.pressure_probes_bytes)));
   }
   PetscFunctionReturn(0);
 }
@@ -229,15 +205,15 @@ RunState Simulation::make_run_state() {
   s.decomposition = decomp_.stats();
   s.xdmf_steps = xdmf_->steps();
   if (rank_ == 0) {
-    s.step_log_bytes = series_bytes(step_log_);
-    s.runup_bytes = series_bytes(runup_csv_);
-    s.gauges_bytes = series_bytes(gauge_csv_);
-    s.gauges_top_bytes = series_bytes(gauge_top_csv_);
-    s.gauges_column_bytes = series_bytes(gauge_column_csv_);
-    s.breaker_bytes = series_bytes(breaker_csv_);
-    s.pressure_probes_bytes = series_bytes(pressure_probe_csv_);
-    s.overtopping_bytes = series_bytes(overtopping_csv_);
-    s.paddle_bytes = series_bytes(paddle_csv_);
+    s.step_log_bytes = step_log_.bytes();
+    s.runup_bytes = runup_csv_.bytes();
+    s.gauges_bytes = gauge_csv_.bytes();
+    s.gauges_top_bytes = gauge_top_csv_.bytes();
+    s.gauges_column_bytes = gauge_column_csv_.bytes();
+    s.breaker_bytes = breaker_csv_.bytes();
+    s.pressure_probes_bytes = pressure_probe_csv_.bytes();
+    s.overtopping_bytes = overtopping_csv_.bytes();
+    s.paddle_bytes = paddle_csv_.bytes();
   }
   s.escaped = escaped_;
   s.overtopping = overtopping_.state();

@@ -34,9 +34,8 @@ PetscErrorCode Simulation::stop_with_diagnostic(PetscErrorCode code, const std::
   }
   PetscCall(PetscSynchronizedFlush(comm_, PETSC_STDERR));
   // The rows of the series so far are complete and readable whatever happens next.
-  if (rank_ == 0)
-    for (FILE *f : {step_log_, gauge_csv_, gauge_top_csv_, gauge_column_csv_, runup_csv_, breaker_csv_})
-      if (f) fflush(f);
+  for (CsvTable *table : {&step_log_, &gauge_csv_, &gauge_top_csv_, &gauge_column_csv_, &runup_csv_, &breaker_csv_})
+    table->flush();
   const std::string diag = (fs::path(out_.output_dir) / "diagnostic_final.h5").string();
   // A failure to write the diagnostic is reported by the error handler; the run's own cause
   // is still the error it ends with.

@@ -1,0 +1,105 @@
+#pragma once
+// summary.json: what a run reports when it ends (completed, or checkpointed on a signal), for
+// post-processing and the validation scripts. The driver gathers the numbers into a
+// RunSummary (the reductions over ranks are its part); this module only lays them out. Each
+// field keeps the type it has in the run, since the JSON writes an integer and a double of the
+// same value differently.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <petscsys.h>
+
+#include "boundary/breaker_detector.hpp"
+#include "boundary/escaped_particles.hpp"
+#include "boundary/overtopping.hpp"
+#include "cases/drop_case.hpp"
+#include "cases/flume_case.hpp"
+#include "cases/standing_wave.hpp"
+#include "core/particles.hpp"
+#include "parallel/decomposition.hpp"
+#include "waves/paddle_absorption.hpp"
+#include "waves/piston_wavemaker.hpp"
+
+namespace mpsflume {
+
+struct RunSummary {
+  std::string case_name, case_type;
+  bool stopped_on_signal = false;
+  int signal = 0;                 // the signal that stopped it (with stopped_on_signal)
+  std::string checkpoint;         // the last one written or restarted from; empty: none
+  PetscInt restarts = 0;
+  struct Restart {
+    std::string file;
+    std::int64_t step = 0;
+    double time = 0.0;
+  };
+  std::optional<Restart> restarted_from;
+  PetscInt steps = 0;
+  double simulated_time = 0.0, wall_time = 0.0;
+  std::vector<std::pair<std::string, double>> phase_seconds;  // max over ranks
+  std::int64_t particles_by_kind[kNumKinds] = {};
+  int ranks = 1;
+  PetscInt ppe_iterations_sum = 0, ppe_iterations_max = 0;
+  double peak_memory_sum = 0.0, peak_memory_max = 0.0;  // bytes, over ranks
+  PetscInt outputs = 0;
+  double d0 = 0.0;
+  EscapePolicy escape_policy = EscapePolicy::kStop;
+  EscapeRecord escaped;
+
+  struct Breaker {
+    BreakerEvents events;
+    double cell = 0.0, window = 0.0;
+    std::int64_t min_cells = 0, pocket_probes = 0;
+  };
+  struct MaxRunup {
+    double elevation = 0.0, time = 0.0, shoreline_x = 0.0;
+  };
+  struct Overtopping {
+    OvertoppingState state;
+    double volume_per_width = 0.0, mean_discharge = 0.0;
+  };
+  struct Wave {
+    std::string type;
+    double height_local = 0.0, period = 0.0, paddle_gain = 1.0;
+    const PistonWavemaker *wavemaker = nullptr;  // the theory it follows; not null
+  };
+  struct Flume {
+    FlumeLayout layout;
+    std::optional<MaxRunup> max_runup;
+    Breaker breaker;
+    std::int64_t wall_reflections = 0;
+    std::optional<Overtopping> overtopping;            // a flume with a crest
+    std::optional<PaddleAbsorptionParams> absorption;  // -paddle_absorption linear
+    double paddle_final_correction = 0.0;               // m, with absorption
+    std::optional<Wave> wave;                           // a flume with a wavemaker
+  };
+  std::optional<Flume> flume;
+  std::optional<DropParams> drop;
+  struct StandingWave {
+    StandingWaveParams params;
+    double length = 0.0, depth = 0.0;
+    StandingWaveTheory theory;
+  };
+  std::optional<StandingWave> standing_wave;
+  struct Gauges {
+    std::vector<double> x;
+    std::string reading;
+    double window = 0.0, still_level = 0.0;
+  };
+  std::optional<Gauges> gauges;
+  double balance_threshold = 0.0, imbalance_final = 1.0;
+  std::vector<RebalanceRecord> rebalances;
+};
+
+nlohmann::json run_summary_json(const RunSummary &s);
+
+// Not collective (errors on PETSC_COMM_SELF): writes output_dir/summary.json through a
+// temporary file and a rename, so that a reader never sees half a summary.
+PetscErrorCode write_run_summary(const std::string &output_dir, const RunSummary &s);
+
+}  // namespace mpsflume

@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "io/run_summary.hpp"
+
+namespace {
+
+using namespace mpsflume;
+
+RunSummary tank_run() {
+  RunSummary s;
+  s.case_name = "dam";
+  s.case_type = "dam_break";
+  s.steps = 4;
+  s.simulated_time = 0.01;
+  s.wall_time = 2.0;
+  s.ppe_iterations_sum = 10;
+  s.ppe_iterations_max = 3;
+  s.particles_by_kind[kFluid] = 30;
+  s.particles_by_kind[kWall] = 10;
+  s.d0 = 0.01;
+  s.phase_seconds = {{"migrate", 0.5}, {"ghosts", 0.25}};
+  return s;
+}
+
+TEST(RunSummary, ReportsTheRunAndOnlyTheSectionsItHas) {
+  const nlohmann::json j = run_summary_json(tank_run());
+  EXPECT_EQ(j["status"], "completed");
+  EXPECT_TRUE(j["checkpoint"].is_null());
+  EXPECT_EQ(j["particles"]["total"], 40);
+  EXPECT_DOUBLE_EQ(j["ppe_iterations"]["mean"].get<double>(), 2.5);
+  EXPECT_DOUBLE_EQ(j["microseconds_per_particle_step"].get<double>(), 1e6 * 2.0 / (4.0 * 40.0));
+  EXPECT_EQ(j["phase_seconds"].size(), 2u);
+  EXPECT_EQ(j["escaped_particles"]["policy"], "stop");
+  for (const char *key : {"flume", "breaker", "wave", "drop", "standing_wave", "gauges", "restarted_from", "signal"})
+    EXPECT_FALSE(j.contains(key)) << key;
+}
+
+// A reader tells a count from a measure by its JSON type: the types of the run are kept.
+TEST(RunSummary, CountsStayIntegersAndMeasuresDoubles) {
+  RunSummary s = tank_run();
+  s.gauges = RunSummary::Gauges{{1.0, 2.0}, "fluid_fraction", 2.0, 0.5};
+  const nlohmann::json j = run_summary_json(s);
+  EXPECT_TRUE(j["steps"].is_number_integer());
+  EXPECT_TRUE(j["outputs"].is_number_integer());
+  EXPECT_TRUE(j["d0"].is_number_float());
+  EXPECT_TRUE(j["gauges"]["window"].is_number_float());
+  EXPECT_EQ(j["gauges"].dump(), R"({"reading":"fluid_fraction","still_level":0.5,"window":2.0,"x":[1.0,2.0]})");
+}
+
+TEST(RunSummary, AFlumeReportsItsBreakerAndAPaddleGainOnlyWhenCalibrated) {
+  RunSummary s = tank_run();
+  s.case_type = "flume";
+  const PistonWavemaker still(WaveTheory::kNone, 0.0, 1.5, 0.4, 9.81);
+  RunSummary::Flume &fl = s.flume.emplace();
+  fl.layout.depth = 0.4;
+  fl.wave = RunSummary::Wave{"cnoidal", 0.1, 1.5, 1.0, &still};
+  nlohmann::json j = run_summary_json(s);
+  EXPECT_EQ(j["breaker"]["plunging"], false);
+  EXPECT_TRUE(j["breaker"]["overhangs"].is_array());
+  EXPECT_FALSE(j["wave"].contains("paddle_gain"));
+  EXPECT_FALSE(j.contains("overtopping"));
+  fl.wave->paddle_gain = 1.1;
+  j = run_summary_json(s);
+  EXPECT_DOUBLE_EQ(j["wave"]["paddle_gain"].get<double>(), 1.1);
+}
+
+}  // namespace
