@@ -229,19 +229,17 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   // Attributes must be written with the same value on every rank: rank 0's clock and file
   // sizes are the ones that count.
   double wall = s.wall_elapsed;
-  std::int64_t bytes[7] = {s.step_log_bytes, s.runup_bytes, s.gauges_bytes, s.breaker_bytes, s.pressure_probes_bytes,
-                           s.overtopping_bytes, s.paddle_bytes};
+  std::int64_t *const sizes[] = {&s.step_log_bytes, &s.runup_bytes, &s.gauges_bytes, &s.gauges_top_bytes,
+                                 &s.gauges_column_bytes, &s.breaker_bytes, &s.pressure_probes_bytes,
+                                 &s.overtopping_bytes, &s.paddle_bytes};
+  constexpr int n_sizes = sizeof(sizes) / sizeof(sizes[0]);
+  std::int64_t bytes[n_sizes];
+  for (int k = 0; k < n_sizes; ++k) bytes[k] = *sizes[k];
   PetscCallMPI(MPI_Bcast(&wall, 1, MPI_DOUBLE, 0, comm_));
-  PetscCallMPI(MPI_Bcast(bytes, 7, MPI_INT64_T, 0, comm_));
-  s.overtopping_bytes = bytes[5];
-  s.paddle_bytes = bytes[6];
+  PetscCallMPI(MPI_Bcast(bytes, n_sizes, MPI_INT64_T, 0, comm_));
+  for (int k = 0; k < n_sizes; ++k) *sizes[k] = bytes[k];
   PetscCallMPI(MPI_Allreduce(&wall_reflections_, &s.wall_reflections, 1, MPI_INT64_T, MPI_SUM, comm_));
-  s.breaker_bytes = bytes[3];
-  s.pressure_probes_bytes = bytes[4];
   s.wall_elapsed = wall;
-  s.step_log_bytes = bytes[0];
-  s.runup_bytes = bytes[1];
-  s.gauges_bytes = bytes[2];
   PetscCall(write_checkpoint(comm_, out_.output_dir, p_, s, options_text_, 2, &last_checkpoint_));
   last_checkpoint_step_ = step_;
   PetscCall(PetscLogEventEnd(ev_.output, 0, 0, 0, 0));
