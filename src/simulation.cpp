@@ -7,8 +7,10 @@
 
 #include <sys/resource.h>
 
+#include "boundary/damping_zone.hpp"
 #include "boundary/pressure_probes.hpp"
 #include "boundary/surface_gauges.hpp"
+#include "boundary/wall_putback.hpp"
 #include "cases/drop_case.hpp"
 #include "cases/perturb_positions.hpp"
 #include "cases/standing_wave.hpp"
@@ -18,6 +20,7 @@
 #include "core/integer_options.hpp"
 #include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
+#include "mps/corrector.hpp"
 #include "mps/dynamic_stabilization.hpp"
 #include "mps/particle_shifting.hpp"
 #include "mps/permeable_drag.hpp"
@@ -427,15 +430,11 @@ PetscErrorCode Simulation::predict_explicit() {
     if (!is_fluid(p_.kind[i])) continue;
     p_.u[i] += dt * (nu * lap_u_[i] + drag_x_[i]);
     p_.v[i] += dt * (nu * lap_v_[i] - g + drag_y_[i]);
-    if (layout_.damping_rate > 0.0 && p_.x[i] > layout_.damping_start) {
-      // Absorbing zone: implicit relaxation of the velocity towards rest, its rate rising
-      // as s^2 from 0 at the zone's start to damping_rate at the end wall, so the wave
-      // meets no sudden change of medium to reflect from.
-      const double s = (p_.x[i] - layout_.damping_start) / (layout_.x_end - layout_.damping_start);
-      const double f = 1.0 / (1.0 + dt * layout_.damping_rate * s * s);
-      p_.u[i] *= f;
-      p_.v[i] *= f;
-    }
+  }
+  // The zone relaxes u* itself, so r* moves with the damped velocity.
+  apply_damping_zone(p_, {layout_.damping_start, layout_.x_end, layout_.damping_rate}, dt);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_fluid(p_.kind[i])) continue;
     p_.x[i] += dt * p_.u[i];
     p_.y[i] += dt * p_.v[i];
   }
@@ -704,15 +703,7 @@ PetscErrorCode Simulation::correct() {
   grad_x_.resize(n);
   grad_y_.resize(n);
   PetscCall(compute_pressure_gradient_owned());
-  const double s = dt_ / mps_.density;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(p_.kind[i])) continue;
-    const double du = -s * grad_x_[i], dv = -s * grad_y_[i];
-    p_.u[i] += du;
-    p_.v[i] += dv;
-    p_.x[i] += dt_ * du;
-    p_.y[i] += dt_ * dv;
-  }
+  apply_pressure_correction(p_, grad_x_.data(), grad_y_.data(), dt_, mps_.density);
   PetscCall(PetscLogEventEnd(ev_.correct, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
@@ -770,39 +761,16 @@ PetscErrorCode Simulation::refresh_ghost_values(std::vector<double> &values) {
   PetscFunctionReturn(0);
 }
 
-// A last guard of the flume's walls, not in the paper. Under a swash film the bed's wall
-// particles are free-surface (p = 0) rows, so nothing but the collision model pushes a
-// fluid particle back; over many steps one can sink between two wall particles into the
-// dummy rows, where its number density and pressure explode. Any fluid particle whose
-// centre has crossed the bed's surface line (or the paddle face) is put back on it and
-// loses its velocity into the wall. In a well-resolved region this never acts; the count
-// is reported in summary.json so a run shows how often it did.
+// The flume's last guard against fluid sinking into its bed or behind the paddle
+// (boundary/wall_putback.hpp says why it is needed), at the paddle's end-of-step face.
 PetscErrorCode Simulation::keep_fluid_off_walls() {
   PetscFunctionBeginUser;
   if (case_type_ != "flume" || !wall_reflection_) PetscFunctionReturn(0);
   PetscCall(PetscLogEventBegin(ev_.correct, 0, 0, 0, 0));
-  const double paddle = wavemaker_ ? paddle_position(t_ + dt_) : 0.0;
-  const double paddle_u =
-      wavemaker_ ? wavemaker_->velocity(t_ + dt_) + (absorber_ ? absorber_->velocity() : 0.0) : 0.0;
-  for (std::size_t i = 0; i < p_.n_owned; ++i) {
-    if (!is_fluid(p_.kind[i])) continue;
-    if (p_.x[i] < paddle && p_.y[i] < layout_.wall_top) {
-      p_.x[i] = paddle;
-      p_.u[i] = std::max(p_.u[i], paddle_u);
-      ++wall_reflections_;
-    }
-    double nx = 0.0, ny = 0.0;
-    const double sigma = layout_.bed_signed_distance(p_.x[i], p_.y[i], &nx, &ny);
-    if (sigma >= 0.0) continue;
-    p_.x[i] -= sigma * nx;
-    p_.y[i] -= sigma * ny;
-    const double un = p_.u[i] * nx + p_.v[i] * ny;
-    if (un < 0.0) {
-      p_.u[i] -= un * nx;
-      p_.v[i] -= un * ny;
-    }
-    ++wall_reflections_;
-  }
+  PaddleFace paddle;
+  paddle.x = wavemaker_ ? paddle_position(t_ + dt_) : 0.0;
+  paddle.u = wavemaker_ ? wavemaker_->velocity(t_ + dt_) + (absorber_ ? absorber_->velocity() : 0.0) : 0.0;
+  wall_reflections_ += put_fluid_back_on_walls(p_, layout_, paddle);
   PetscCall(PetscLogEventEnd(ev_.correct, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }

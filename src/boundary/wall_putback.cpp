@@ -1,0 +1,31 @@
+#include "boundary/wall_putback.hpp"
+
+#include <algorithm>
+
+namespace mpsflume {
+
+std::int64_t put_fluid_back_on_walls(Particles &p, const FlumeLayout &layout, const PaddleFace &paddle) {
+  std::int64_t count = 0;
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    if (p.x[i] < paddle.x && p.y[i] < layout.wall_top) {
+      p.x[i] = paddle.x;
+      p.u[i] = std::max(p.u[i], paddle.u);
+      ++count;
+    }
+    double nx = 0.0, ny = 0.0;
+    const double sigma = layout.bed_signed_distance(p.x[i], p.y[i], &nx, &ny);
+    if (sigma >= 0.0) continue;
+    p.x[i] -= sigma * nx;
+    p.y[i] -= sigma * ny;
+    const double un = p.u[i] * nx + p.v[i] * ny;
+    if (un < 0.0) {
+      p.u[i] -= un * nx;
+      p.v[i] -= un * ny;
+    }
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace mpsflume
