@@ -20,10 +20,13 @@
 #include "core/integer_options.hpp"
 #include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
+#include "mps/collision_model.hpp"
 #include "mps/corrector.hpp"
 #include "mps/dynamic_stabilization.hpp"
+#include "mps/explicit_stage.hpp"
 #include "mps/particle_shifting.hpp"
 #include "mps/permeable_drag.hpp"
+#include "waves/make_irregular_wavemaker.hpp"
 #include "waves/make_wavemaker.hpp"
 #include "io/hdf5_particles.hpp"
 #include "io/run_summary.hpp"
@@ -157,7 +160,8 @@ PetscErrorCode Simulation::initialize() {
     breaker_.setup(layout_, geometry_.box.ymax, breaker_cell_ * mps_.d0, breaker_min_cells_, breaker_window_,
                    breaker_pocket_probes_);
     if (wave_.type == "irregular") {
-      PetscCall(make_irregular_wavemaker());
+      PetscCall(make_irregular_wavemaker(comm_, wave_, layout_.depth, mps_.gravity, time_.end_time,
+                                         flume_.paddle_clearance, &wavemaker_, &wave_height_local_));
     } else if (wave_.type != "none") {
       PetscCall(make_flume_wavemaker(comm_, wave_, layout_.depth, mps_.gravity, &wavemaker_, &wave_height_local_));
     }
@@ -425,19 +429,11 @@ PetscErrorCode Simulation::predict_explicit() {
     compute_permeable_drag(p_, pairs_within(flume_.permeable_alpha * mps_.d0), flume_.permeable_alpha * mps_.d0, flume_.permeable_cd, grain, drag_x_.data(),
                            drag_y_.data());
   }
-  const double nu = mps_.viscosity, g = mps_.gravity, dt = dt_;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(p_.kind[i])) continue;
-    p_.u[i] += dt * (nu * lap_u_[i] + drag_x_[i]);
-    p_.v[i] += dt * (nu * lap_v_[i] - g + drag_y_[i]);
-  }
+  apply_explicit_forces(p_, lap_u_.data(), lap_v_.data(), drag_x_.data(), drag_y_.data(), mps_.viscosity, mps_.gravity,
+                        dt_);
   // The zone relaxes u* itself, so r* moves with the damped velocity.
-  apply_damping_zone(p_, {layout_.damping_start, layout_.x_end, layout_.damping_rate}, dt);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(p_.kind[i])) continue;
-    p_.x[i] += dt * p_.u[i];
-    p_.y[i] += dt * p_.v[i];
-  }
+  apply_damping_zone(p_, {layout_.damping_start, layout_.x_end, layout_.damping_rate}, dt_);
+  move_fluid_by_velocity(p_, dt_);
   PetscCall(move_wavemaker());
   PetscCall(PetscLogEventEnd(ev_.explicit_stage, 0, 0, 0, 0));
   PetscCall(refresh_ghosts(kGhostPosition | kGhostVelocity));
@@ -453,18 +449,11 @@ PetscErrorCode Simulation::stabilize_pairs() {
 
 PetscErrorCode Simulation::apply_collisions() {
   PetscFunctionBeginUser;
-  const std::size_t n = p_.n_owned;
-  const double dt = dt_;
   PetscCall(PetscLogEventBegin(ev_.explicit_stage, 0, 0, 0, 0));
-  compute_collisions(p_, pairs_within(mps_.collision_distance * mps_.d0), mps_.collision_distance * mps_.d0, mps_.collision_restitution, lap_u_.data(),
-                     lap_v_.data());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!is_fluid(p_.kind[i])) continue;
-    p_.x[i] += dt * (lap_u_[i] - p_.u[i]);
-    p_.y[i] += dt * (lap_v_[i] - p_.v[i]);
-    p_.u[i] = lap_u_[i];
-    p_.v[i] = lap_v_[i];
-  }
+  const double distance = mps_.collision_distance * mps_.d0;
+  // lap_u_, lap_v_ (sized by predict_explicit) are free by now: they take the new velocities.
+  apply_collision_model(p_, pairs_within(distance), distance, mps_.collision_restitution, dt_, lap_u_.data(),
+                        lap_v_.data());
   PetscCall(PetscLogEventEnd(ev_.explicit_stage, 0, 0, 0, 0));
   PetscCall(refresh_ghosts(kGhostPosition | kGhostVelocity));
   PetscFunctionReturn(0);

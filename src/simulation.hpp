@@ -109,7 +109,6 @@ class Simulation {
   PetscErrorCode stop_at_extreme(PetscErrorCode code, const std::string &cause,
                                  const std::function<double(std::size_t)> &score, PetscInt step, double t);
   PetscErrorCode move_wavemaker();
-  PetscErrorCode make_irregular_wavemaker();
   // Paddle displacement X_target(t) + X_c, X_c as of the last move (needs wavemaker_).
   double paddle_position(double t);
   // -paddle_absorption linear: the elevation at the paddle after a step, into the absorber.
