@@ -19,7 +19,7 @@ if [ ! -x .venv/bin/python ]; then /usr/bin/python3 -m venv --system-site-packag
 .venv/bin/python -c "import h5py, numpy, scipy, matplotlib" ||
   { echo "setup.sh: .venv cannot import h5py, numpy, scipy and matplotlib" >&2; exit 1; }
 if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
-# Each run holds about 6000 particles for 3800 steps: together about 3.5 minutes on 2 cores.
+# Each run holds about 6000 particles for 3800 steps: together about 1.5 minutes on 2 cores.
 # t = 3.8 s takes the first wave past its breaking (about 3.1 s) and its maximum runup (the
 # impermeable one peaks at 3.66-3.75 s: at 3.6 s it was still rising, 3.2 cm of 4.9); the
 # 0.02 s outputs put a snapshot within 0.01 s of the breaker.
@@ -34,7 +34,7 @@ for c in slope_permeable slope_impermeable; do
   PIDS[$c]=$!
 done
 echo "Running input/slope_permeable.yaml and input/slope_impermeable.yaml at d0 = 1 cm to t = 3.8 s," \
-  "$NP rank(s) each (about 3.5 minutes on 2 cores); logs in output/slope_permeable.log and output/slope_impermeable.log"
+  "$NP rank(s) each (about 1.5 minutes on 2 cores); logs in output/slope_permeable.log and output/slope_impermeable.log"
 FAILED=""
 for c in slope_permeable slope_impermeable; do
   if ! wait "${PIDS[$c]}"; then FAILED="$FAILED $c"; fi
@@ -47,8 +47,8 @@ done
 .venv/bin/python jobs/post/breaker_report.py output/slope_permeable output/slope_impermeable --out output/breaker.png
 echo
 echo "Output in output/slope_permeable and output/slope_impermeable; the two breakers are drawn in"
-echo "output/breaker.png. At d0 = 1 cm the impermeable slope's crest overturns (whether the detector counts"
-echo "it depends on round-off at this spacing); the permeable one's stays a steep crest. At the paper's spacing"
+echo "output/breaker.png. At d0 = 1 cm both crests steepen and curl, the impermeable one more; whether the"
+echo "detector counts an overhang depends on round-off at this spacing. At the paper's spacing"
 echo "(jobs/paper/run_cases.sh) both plunge. Redraw the figure, or plot a snapshot, with e.g."
 echo "  .venv/bin/python jobs/post/breaker_report.py output/slope_permeable output/slope_impermeable --out breaker.png"
 echo "  .venv/bin/python jobs/post/snapshot.py output/slope_permeable --time 3.3 --color speed --out slope.png"
