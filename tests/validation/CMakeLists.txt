@@ -34,7 +34,7 @@ add_test(NAME user_guide_key_tables_are_current
                  --check ${PROJECT_SOURCE_DIR}/docs/user-guide.md)
 set_tests_properties(user_guide_key_tables_are_current PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120
                      LABELS validation)
-# Every case file runs a shortened form (twice its d0, its first 0.5 s) to the end of it;
+# Every case file runs a shortened form (twice its d0, its first 0.2 s) to the end of it;
 # the full runs are jobs/bench/run_all_cases.py's.
 mpsflume_validation(every_case_file_runs_its_shortened_form shipped_cases_check.py 1 900)
 # Every shipped case's step cap at half its d0 is about half its own (docs/theory.md, "Time step").

@@ -5,7 +5,7 @@ The full runs of every case file to their own end times are jobs/bench/run_all_c
 cases, outside this suite's budget. Here each file runs as shipped but for:
 - d0 twice the file's (a quarter of the particles), except for the drop (its own run, to
   3.6 ms, takes seconds) and the standing wave (its gauges are placed for its own d0);
-- end_time the first 0.5 s of simulated time, or its own where shorter;
+- end_time the first 0.2 s of simulated time, or its own where shorter;
 - particle output off.
 The step cap at twice d0 is the file's dt_max (the spacing's cap lies above it there), so
 each runs with its own step rule. A case passes when the run exits 0, summary.json says
@@ -27,7 +27,7 @@ args = run_case.parse_args(__doc__)
 # The drop's own run is seconds long; the standing wave's gauges sit 2 d0 inside its walls
 # at its own d0 and are refused (closer than the gauge window) at twice it.
 RUN_AT_OWN_D0 = {"drop.yaml", "standing_wave.yaml"}
-T_SHORT = 0.5
+T_SHORT = 0.2  # s: past the start-up transient and the wavemaker ramp's first strokes; the suite's budget (15 min on 2 cores) allows no more
 failures = []
 
 
