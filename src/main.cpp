@@ -7,9 +7,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdarg>
 #include <cstdio>
-#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -96,9 +96,18 @@ PetscErrorCode known_keys(MPI_Comm comm, const std::string &case_name, std::set<
     PetscCall(PetscOptionsClearValue(nullptr, "-help"));
     PetscCall(ierr);
   }
-  static const std::regex key("(^|[\\s(,])-([a-z][a-z0-9_]*)");
-  for (std::sregex_iterator it(text.begin(), text.end(), key), end; it != end; ++it)
-    if ((*it)[2].str().back() != '_') keys.insert((*it)[2].str());  // "-ds_*" in a help line is a family, not a key
+  // A key is "-name" after a blank, "(" or ","; "-ds_*" in a help line is a family, not a key.
+  for (std::size_t k = 0; k + 1 < text.size(); ++k) {
+    const bool starts = text[k] == '-' && (k == 0 || std::isspace(static_cast<unsigned char>(text[k - 1])) ||
+                                           text[k - 1] == '(' || text[k - 1] == ',');
+    if (!starts || !std::islower(static_cast<unsigned char>(text[k + 1]))) continue;
+    std::size_t e = k + 1;
+    while (e < text.size() && (std::islower(static_cast<unsigned char>(text[e])) ||
+                               std::isdigit(static_cast<unsigned char>(text[e])) || text[e] == '_'))
+      ++e;
+    if (text[e - 1] != '_') keys.insert(text.substr(k + 1, e - k - 1));
+    k = e - 1;
+  }
   PetscFunctionReturn(0);
 }
 
