@@ -3,6 +3,7 @@ import argparse
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -97,3 +98,13 @@ def check(ok, message, failures):
     print(("PASS " if ok else "FAIL ") + message, flush=True)
     if not ok:
         failures.append(message)
+
+
+def yaml_value(path, key, fallback=None):
+    """A top-level number of a case file (`key: value`), or fallback where the file has none."""
+    with open(path) as f:
+        for line in f:
+            m = re.match(r"^%s:\s*([^\s#]+)" % re.escape(key), line)
+            if m:
+                return float(m.group(1))
+    return fallback

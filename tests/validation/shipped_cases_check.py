@@ -31,18 +31,11 @@ T_SHORT = 0.2  # s: past the start-up transient and the wavemaker ramp's first s
 failures = []
 
 
-def yaml_value(path, key):
-    with open(path) as f:
-        for line in f:
-            m = re.match(r"^%s:\s*([^\s#]+)" % key, line)
-            if m:
-                return float(m.group(1))
-    return None
 
 
 for case in sorted(glob.glob(os.path.join(run_case.ROOT, "input", "*.yaml"))):
     name = os.path.basename(case)
-    d0, end = yaml_value(case, "d0"), yaml_value(case, "end_time")
+    d0, end = run_case.yaml_value(case, "d0"), run_case.yaml_value(case, "end_time")
     d0_run = d0 if name in RUN_AT_OWN_D0 else 2 * d0
     t_run = min(end, T_SHORT)
     out = os.path.join(args.workdir, "shipped_" + os.path.splitext(name)[0])

@@ -34,19 +34,12 @@ def cap(case, extra):
     return float(m.group(1)), m.group(2)
 
 
-def yaml_value(path, key, fallback=None):
-    with open(path) as f:
-        for line in f:
-            m = re.match(r"^%s:\s*([^\s#]+)" % key, line)
-            if m:
-                return float(m.group(1))
-    return fallback
 
 
 for case in sorted(glob.glob(os.path.join(run_case.ROOT, "input", "*.yaml"))):
     name = os.path.basename(case)
-    d0 = yaml_value(case, "d0")
-    dt_max = yaml_value(case, "dt_max", 1.0e-3)  # the built-in -dt_max
+    d0 = run_case.yaml_value(case, "d0")
+    dt_max = run_case.yaml_value(case, "dt_max", 1.0e-3)  # the built-in -dt_max
     own, own_from = cap(case, [])
     half, half_from = cap(case, ["-d0", "%.17g" % (d0 / 2)])
     if own is None or half is None:
