@@ -165,8 +165,8 @@ PetscErrorCode check_unused_options(MPI_Comm comm, const std::string &case_name)
     const std::string hint = nearest_keys(name, keys);
     if (!hint.empty()) list += " (did you mean " + hint + "?)";
   }
-  SETERRQ(comm, PETSC_ERR_ARG_WRONG, "Unknown option(s): %s. Run with -help to list every key; case files must use these names.",
-          list.c_str());
+  SETERRQ(comm, PETSC_ERR_ARG_WRONG,
+          "Unknown option(s): %s. Run with -help to list every key; case files must use these names.", list.c_str());
 }
 
 PetscErrorCode run_main(int argc, char **argv, bool *stopped_on_signal) {

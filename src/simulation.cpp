@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <filesystem>
+#include <limits>
 
 #include <sys/resource.h>
 
@@ -20,6 +20,9 @@
 #include "core/integer_options.hpp"
 #include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
+#include "io/hdf5_particles.hpp"
+#include "io/run_summary.hpp"
+#include "io/xdmf_writer.hpp"
 #include "mps/collision_model.hpp"
 #include "mps/corrector.hpp"
 #include "mps/dynamic_stabilization.hpp"
@@ -28,9 +31,6 @@
 #include "mps/permeable_drag.hpp"
 #include "waves/make_irregular_wavemaker.hpp"
 #include "waves/make_wavemaker.hpp"
-#include "io/hdf5_particles.hpp"
-#include "io/run_summary.hpp"
-#include "io/xdmf_writer.hpp"
 
 namespace mpsflume {
 
@@ -52,7 +52,10 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
   PetscInt which = 0;
   PetscBool set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Case", nullptr);
-  PetscCall(PetscOptionsEList("-case", "Case type: tank, dam_break, flume, drop (the elliptical drop) or standing_wave (a tank's first mode from linear theory)", nullptr, cases, 5, cases[0], &which, &set));
+  PetscCall(PetscOptionsEList(
+      "-case",
+      "Case type: tank, dam_break, flume, drop (the elliptical drop) or standing_wave (a tank's first mode from linear theory)",
+      nullptr, cases, 5, cases[0], &which, &set));
   PetscOptionsEnd();
   case_type_ = cases[which];
   if (case_name_.empty()) case_name_ = case_type_;
@@ -77,21 +80,50 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
     PetscInt n_probe_values = 512;
     PetscBool probes_set = PETSC_FALSE;
     PetscOptionsBegin(comm, nullptr, "Probes", nullptr);
-    PetscCall(PetscOptionsRealArray("-gauge_x", "Comma-separated x positions of free-surface gauges [m], at least -gauge_window from the paddle at rest, the flume's end and a tank's walls (flume, tank and standing_wave cases), default none", nullptr, xs, &n_gauges, &gauges_set));
+    PetscCall(PetscOptionsRealArray(
+        "-gauge_x",
+        "Comma-separated x positions of free-surface gauges [m], at least -gauge_window from the paddle at rest, the flume's end and a tank's walls (flume, tank and standing_wave cases), default none",
+        nullptr, xs, &n_gauges, &gauges_set));
     const char *readings[] = {"fluid_fraction", "column_volume", "top_particle", "all"};
-    PetscCall(PetscOptionsEList("-gauge_reading", "What gauges.csv reads: fluid_fraction (the level where the interpolated fluid fraction falls through 1/2: the surface where it stands), column_volume (the water under that level counted as d0 x d0 cells over the window: the mass present), top_particle (the highest particle of the column, + d0/2), or all (fluid_fraction, and the other two into gauges_column_volume.csv and gauges_top_particle.csv) [-]", nullptr, readings, 4, readings[gauge_reading_], &gauge_reading_, nullptr));
-    PetscCall(PetscOptionsReal("-gauge_window", "Radius of the fluid-fraction gauge's window, in x and in y [d0], 2 to 10 (even multiples read a lattice exactly)", nullptr, gauge_window_, &gauge_window_, nullptr));
-    PetscCall(options_int(PetscOptionsObject, "-runup_body_layers", "Particles a bin of the slope d0 wide needs to count as the water body whose end is runup.csv's shoreline [-], 1 to 10", nullptr, runup_body_layers_, &runup_body_layers_, nullptr));
-    PetscCall(PetscOptionsRealArray("-pressure_probe", "Points x1,y1,x2,y2,... where pressure_probes.csv records the fluid's kernel-weighted pressure [m], pairs inside the domain, at most 256 (any case), default none", nullptr, probe_xy, &n_probe_values, &probes_set));
-    PetscCall(PetscOptionsReal("-probe_interval", "Simulated time between probe samples (gauges, runup, breaker, pressure probes) [s], > 0", nullptr, probe_interval_, &probe_interval_, nullptr));
-    PetscCall(PetscOptionsBool("-wall_reflection", "Put fluid particles that cross the flume's bed or paddle surface back on it [bool]", nullptr, wall_reflection_, &wall_reflection_, nullptr));
-    PetscCall(PetscOptionsReal("-breaker_cell", "Cell side of the breaker-detection grid [d0], 1 <= cell <= 10", nullptr, breaker_cell_, &breaker_cell_, nullptr));
-    PetscCall(PetscOptionsReal("-breaker_window", "Longest time from a jet's emission to its touchdown [s], > 0", nullptr, breaker_window_, &breaker_window_, nullptr));
-    PetscCall(options_int(PetscOptionsObject, "-breaker_min_cells", "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr, breaker_min_cells_, &breaker_min_cells_, nullptr));
-    PetscCall(options_int(PetscOptionsObject, "-breaker_pocket_probes", "Consecutive probes with an enclosed pocket of any size ahead of the jet that also count as its touchdown [-], 0 (off) to 100", nullptr, breaker_pocket_probes_, &breaker_pocket_probes_, nullptr));
+    PetscCall(PetscOptionsEList(
+        "-gauge_reading",
+        "What gauges.csv reads: fluid_fraction (the level where the interpolated fluid fraction falls through 1/2: the surface where it stands), column_volume (the water under that level counted as d0 x d0 cells over the window: the mass present), top_particle (the highest particle of the column, + d0/2), or all (fluid_fraction, and the other two into gauges_column_volume.csv and gauges_top_particle.csv) [-]",
+        nullptr, readings, 4, readings[gauge_reading_], &gauge_reading_, nullptr));
+    PetscCall(PetscOptionsReal(
+        "-gauge_window",
+        "Radius of the fluid-fraction gauge's window, in x and in y [d0], 2 to 10 (even multiples read a lattice exactly)",
+        nullptr, gauge_window_, &gauge_window_, nullptr));
+    PetscCall(options_int(
+        PetscOptionsObject, "-runup_body_layers",
+        "Particles a bin of the slope d0 wide needs to count as the water body whose end is runup.csv's shoreline [-], 1 to 10",
+        nullptr, runup_body_layers_, &runup_body_layers_, nullptr));
+    PetscCall(PetscOptionsRealArray(
+        "-pressure_probe",
+        "Points x1,y1,x2,y2,... where pressure_probes.csv records the fluid's kernel-weighted pressure [m], pairs inside the domain, at most 256 (any case), default none",
+        nullptr, probe_xy, &n_probe_values, &probes_set));
+    PetscCall(PetscOptionsReal(
+        "-probe_interval", "Simulated time between probe samples (gauges, runup, breaker, pressure probes) [s], > 0",
+        nullptr, probe_interval_, &probe_interval_, nullptr));
+    PetscCall(PetscOptionsBool("-wall_reflection",
+                               "Put fluid particles that cross the flume's bed or paddle surface back on it [bool]",
+                               nullptr, wall_reflection_, &wall_reflection_, nullptr));
+    PetscCall(PetscOptionsReal("-breaker_cell", "Cell side of the breaker-detection grid [d0], 1 <= cell <= 10",
+                               nullptr, breaker_cell_, &breaker_cell_, nullptr));
+    PetscCall(PetscOptionsReal("-breaker_window", "Longest time from a jet's emission to its touchdown [s], > 0",
+                               nullptr, breaker_window_, &breaker_window_, nullptr));
+    PetscCall(options_int(PetscOptionsObject, "-breaker_min_cells",
+                          "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr,
+                          breaker_min_cells_, &breaker_min_cells_, nullptr));
+    PetscCall(options_int(
+        PetscOptionsObject, "-breaker_pocket_probes",
+        "Consecutive probes with an enclosed pocket of any size ahead of the jet that also count as its touchdown [-], 0 (off) to 100",
+        nullptr, breaker_pocket_probes_, &breaker_pocket_probes_, nullptr));
     const char *escape_names[] = {"stop", "remove"};
     PetscInt escape = 0;
-    PetscCall(PetscOptionsEList("-escaped_particles", "What a fluid particle that leaves the domain does: stop (the run stops with an error) or remove (it is taken out of the run and counted) [-], stop or remove", nullptr, escape_names, 2, escape_names[0], &escape, nullptr));
+    PetscCall(PetscOptionsEList(
+        "-escaped_particles",
+        "What a fluid particle that leaves the domain does: stop (the run stops with an error) or remove (it is taken out of the run and counted) [-], stop or remove",
+        nullptr, escape_names, 2, escape_names[0], &escape, nullptr));
     escape_policy_ = escape == 1 ? EscapePolicy::kRemove : EscapePolicy::kStop;
     PetscOptionsEnd();
     if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
@@ -103,13 +135,20 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
                  "Option -pressure_probe: value %d is %g, not a finite coordinate [m]", static_cast<int>(k + 1),
                  (double)probe_xy[k]);
     if (probes_set) pressure_probe_xy_.assign(probe_xy, probe_xy + n_probe_values);
-    MPSFLUME_CHECK_RANGE(comm, probe_interval_ > 0 && std::isfinite(probe_interval_), "-probe_interval", probe_interval_, "probe_interval > 0");
-    MPSFLUME_CHECK_RANGE(comm, gauge_window_ >= 2 && gauge_window_ <= 10, "-gauge_window", gauge_window_, "2 <= gauge_window <= 10");
-    MPSFLUME_CHECK_RANGE(comm, runup_body_layers_ >= 1 && runup_body_layers_ <= 10, "-runup_body_layers", runup_body_layers_, "1 <= runup_body_layers <= 10");
-    MPSFLUME_CHECK_RANGE(comm, breaker_cell_ >= 1 && breaker_cell_ <= 10, "-breaker_cell", breaker_cell_, "1 <= breaker_cell <= 10");
-    MPSFLUME_CHECK_RANGE(comm, breaker_window_ > 0 && std::isfinite(breaker_window_), "-breaker_window", breaker_window_, "breaker_window > 0");
-    MPSFLUME_CHECK_RANGE(comm, breaker_min_cells_ >= 1, "-breaker_min_cells", breaker_min_cells_, "breaker_min_cells >= 1");
-    MPSFLUME_CHECK_RANGE(comm, breaker_pocket_probes_ >= 0 && breaker_pocket_probes_ <= 100, "-breaker_pocket_probes", breaker_pocket_probes_, "0 <= breaker_pocket_probes <= 100");
+    MPSFLUME_CHECK_RANGE(comm, probe_interval_ > 0 && std::isfinite(probe_interval_), "-probe_interval",
+                         probe_interval_, "probe_interval > 0");
+    MPSFLUME_CHECK_RANGE(comm, gauge_window_ >= 2 && gauge_window_ <= 10, "-gauge_window", gauge_window_,
+                         "2 <= gauge_window <= 10");
+    MPSFLUME_CHECK_RANGE(comm, runup_body_layers_ >= 1 && runup_body_layers_ <= 10, "-runup_body_layers",
+                         runup_body_layers_, "1 <= runup_body_layers <= 10");
+    MPSFLUME_CHECK_RANGE(comm, breaker_cell_ >= 1 && breaker_cell_ <= 10, "-breaker_cell", breaker_cell_,
+                         "1 <= breaker_cell <= 10");
+    MPSFLUME_CHECK_RANGE(comm, breaker_window_ > 0 && std::isfinite(breaker_window_), "-breaker_window",
+                         breaker_window_, "breaker_window > 0");
+    MPSFLUME_CHECK_RANGE(comm, breaker_min_cells_ >= 1, "-breaker_min_cells", breaker_min_cells_,
+                         "breaker_min_cells >= 1");
+    MPSFLUME_CHECK_RANGE(comm, breaker_pocket_probes_ >= 0 && breaker_pocket_probes_ <= 100, "-breaker_pocket_probes",
+                         breaker_pocket_probes_, "0 <= breaker_pocket_probes <= 100");
   }
   c_ = make_mps_constants(mps_);
   ppe_source_ = ppe_source_function(mps_.ppe_source);
@@ -168,13 +207,16 @@ PetscErrorCode Simulation::initialize() {
     if (absorption_.mode == "linear") {
       // A paddle that only absorbs still needs a (motionless) target path to correct.
       if (!wavemaker_)
-        wavemaker_ = std::make_unique<PistonWavemaker>(WaveTheory::kNone, 0.0, wave_.period, layout_.depth, mps_.gravity);
+        wavemaker_ =
+            std::make_unique<PistonWavemaker>(WaveTheory::kNone, 0.0, wave_.period, layout_.depth, mps_.gravity);
       absorber_ = std::make_unique<PaddleAbsorber>(mps_.gravity, layout_.depth, absorption_.filter_time,
                                                    absorption_.mean_time, absorption_.drift_time, absorption_.gain);
       paddle_gauge_x_.assign(1, 0.0);
-      PetscCall(PetscPrintf(comm_, "  paddle absorption: linear, gauge %.2f d0 in front of the face, filter %.3f s, mean %.2f s, drift %.1f s, gain %.3g\n",
-                            absorption_.gauge_offset, absorption_.filter_time, absorption_.mean_time, absorption_.drift_time,
-                            absorption_.gain));
+      PetscCall(PetscPrintf(
+          comm_,
+          "  paddle absorption: linear, gauge %.2f d0 in front of the face, filter %.3f s, mean %.2f s, drift %.1f s, gain %.3g\n",
+          absorption_.gauge_offset, absorption_.filter_time, absorption_.mean_time, absorption_.drift_time,
+          absorption_.gain));
     }
   } else if (case_type_ == "drop") {
     PetscCall(build_drop_case(comm_, drop_, mps_, p_, geometry_));
@@ -185,9 +227,10 @@ PetscErrorCode Simulation::initialize() {
     const double length = std::llround(tank_.tank_width / mps_.d0) * mps_.d0;
     const double depth = std::llround(tank_.water_depth / mps_.d0) * mps_.d0;
     start_standing_wave(p_, standing_wave_, length, depth, mps_.gravity);
-    PetscCall(PetscPrintf(comm_, "  %s\n",
-                          describe(standing_wave_, standing_wave_theory(length, depth, standing_wave_.mode, mps_.gravity),
-                                   depth).c_str()));
+    PetscCall(PetscPrintf(
+        comm_, "  %s\n",
+        describe(standing_wave_, standing_wave_theory(length, depth, standing_wave_.mode, mps_.gravity), depth)
+            .c_str()));
   }
   if (case_type_ == "tank" || case_type_ == "standing_wave") {
     // The tank's inner walls are x = 0 and x = nx d0, its floor y = 0, its still water
@@ -240,9 +283,10 @@ PetscErrorCode Simulation::initialize() {
       cap_from = "-dt_max_courant";
     }
   }
-  PetscCall(PetscPrintf(comm_, "  step cap %g s (%s; -dt_max %g s, -dt_max_courant %g x d0 / %g m/s = %g s)\n", step_cap_,
-                        cap_from, time_.dt_max, time_.dt_max_courant, geometry_.reference_speed,
-                        geometry_.reference_speed > 0.0 ? time_.dt_max_courant * mps_.d0 / geometry_.reference_speed : 0.0));
+  PetscCall(
+      PetscPrintf(comm_, "  step cap %g s (%s; -dt_max %g s, -dt_max_courant %g x d0 / %g m/s = %g s)\n", step_cap_,
+                  cap_from, time_.dt_max, time_.dt_max_courant, geometry_.reference_speed,
+                  geometry_.reference_speed > 0.0 ? time_.dt_max_courant * mps_.d0 / geometry_.reference_speed : 0.0));
   PetscCall(PetscLogStagePop());
   PetscFunctionReturn(0);
 }
@@ -278,7 +322,8 @@ PetscErrorCode Simulation::run() {
   PetscCall(PetscLogStagePop());
   // A run stopped on a signal continues from its checkpoint, where the next output is due
   // as in an uninterrupted run; an extra snapshot here would not be part of that series.
-  if (!stopped_on_signal_ && out_.output_interval > 0 && stats_.outputs > 0 && next_output_ - out_.output_interval < t_ - 1e-12) {
+  if (!stopped_on_signal_ && out_.output_interval > 0 && stats_.outputs > 0 &&
+      next_output_ - out_.output_interval < t_ - 1e-12) {
     // The last step may end between output times: the final state is always written.
     PetscCall(write_output());
   }
@@ -317,7 +362,9 @@ PetscErrorCode Simulation::rebalance() {
   PetscBool did = PETSC_FALSE;
   PetscCall(decomp_.rebalance_if_needed(p_, step_, &did));
   if (did)
-    PetscCall(PetscPrintf(comm_, "  step %" PetscInt_FMT ": imbalance %.3f over -balance_threshold, repartitioned: now %.3f, %lld particles moved\n",
+    PetscCall(PetscPrintf(comm_,
+                          "  step %" PetscInt_FMT
+                          ": imbalance %.3f over -balance_threshold, repartitioned: now %.3f, %lld particles moved\n",
                           step_, decomp_.stats().history.back().imbalance_before, decomp_.stats().imbalance,
                           (long long)decomp_.stats().moved_global));
   PetscCall(PetscLogEventEnd(ev_.balance, 0, 0, 0, 0));
@@ -387,13 +434,18 @@ PetscErrorCode Simulation::choose_time_step() {
   // twice a particle's displacement, so the displacement must stay under skin / 2.
   double dt = step_cap_;
   if (umax > 0.0) dt = std::min(dt, time_.courant * mps_.d0 / umax);
-  if (mps_.neighbor_skin > 0.0 && umax > 0.0) dt = std::min(dt, 0.45 * mps_.neighbor_skin * mps_.d0 / (umax + mps_.gravity * dt));
+  if (mps_.neighbor_skin > 0.0 && umax > 0.0)
+    dt = std::min(dt, 0.45 * mps_.neighbor_skin * mps_.d0 / (umax + mps_.gravity * dt));
   if (!(dt >= time_.dt_min)) {
     char cause[256];
-    PetscCall(PetscSNPrintf(cause, sizeof cause, "The time step collapsed to %g s, below -dt_min %g s (max speed %g m/s; the fastest particle is reported)",
-                            dt, time_.dt_min, umax));
-    PetscCall(stop_at_extreme(PETSC_ERR_NOT_CONVERGED, cause, [this](std::size_t i) {
-      return is_fluid(p_.kind[i]) ? p_.u[i] * p_.u[i] + p_.v[i] * p_.v[i] : -1.0; }, step_ + 1, t_));
+    PetscCall(PetscSNPrintf(
+        cause, sizeof cause,
+        "The time step collapsed to %g s, below -dt_min %g s (max speed %g m/s; the fastest particle is reported)", dt,
+        time_.dt_min, umax));
+    PetscCall(stop_at_extreme(
+        PETSC_ERR_NOT_CONVERGED, cause,
+        [this](std::size_t i) { return is_fluid(p_.kind[i]) ? p_.u[i] * p_.u[i] + p_.v[i] * p_.v[i] : -1.0; },
+        step_ + 1, t_));
   }
   // Land exactly on the end time.
   if (t_ + dt > time_.end_time) dt = std::max(time_.end_time - t_, time_.dt_min);
@@ -426,8 +478,8 @@ PetscErrorCode Simulation::predict_explicit() {
   drag_y_.assign(n, 0.0);
   if (layout_.permeable) {
     const double grain = flume_.permeable_grain_size > 0 ? flume_.permeable_grain_size : mps_.d0;
-    compute_permeable_drag(p_, pairs_within(flume_.permeable_alpha * mps_.d0), flume_.permeable_alpha * mps_.d0, flume_.permeable_cd, grain, drag_x_.data(),
-                           drag_y_.data());
+    compute_permeable_drag(p_, pairs_within(flume_.permeable_alpha * mps_.d0), flume_.permeable_alpha * mps_.d0,
+                           flume_.permeable_cd, grain, drag_x_.data(), drag_y_.data());
   }
   apply_explicit_forces(p_, lap_u_.data(), lap_v_.data(), drag_x_.data(), drag_y_.data(), mps_.viscosity, mps_.gravity,
                         dt_);
@@ -472,11 +524,11 @@ PetscErrorCode Simulation::apply_dynamic_stabilization() {
     PetscCall(PetscLogEventEnd(ev_.explicit_stage, 0, 0, 0, 0));
     PetscCall(refresh_ghost_values(ds_spacing_));
     PetscCall(PetscLogEventBegin(ev_.explicit_stage, 0, 0, 0, 0));
-    compute_dynamic_stabilization_local(p_, pairs_within(mps_.ds_distance * mps_.d0), mps_.ds_distance, mps_.ds_coefficient, dt_, ds_spacing_.data(),
-                                        lap_u_.data(), lap_v_.data());
+    compute_dynamic_stabilization_local(p_, pairs_within(mps_.ds_distance * mps_.d0), mps_.ds_distance,
+                                        mps_.ds_coefficient, dt_, ds_spacing_.data(), lap_u_.data(), lap_v_.data());
   } else {
-    compute_dynamic_stabilization(p_, pairs_within(mps_.ds_distance * mps_.d0), mps_.ds_distance * mps_.d0, mps_.ds_coefficient, dt_, lap_u_.data(),
-                                  lap_v_.data());
+    compute_dynamic_stabilization(p_, pairs_within(mps_.ds_distance * mps_.d0), mps_.ds_distance * mps_.d0,
+                                  mps_.ds_coefficient, dt_, lap_u_.data(), lap_v_.data());
   }
   for (std::size_t i = 0; i < n; ++i) {
     p_.u[i] = lap_u_[i];
@@ -574,7 +626,8 @@ PetscErrorCode Simulation::record_probes() {
   if (!flume) PetscFunctionReturn(0);
   // Open only with an absorber, and so only with a wavemaker_ to read.
   if (paddle_csv_.is_open())
-    PetscCall(paddle_csv_.append({t_, paddle_position(t_), wavemaker_->position(t_), paddle_eta_measured_, paddle_eta_target_}));
+    PetscCall(paddle_csv_.append(
+        {t_, paddle_position(t_), wavemaker_->position(t_), paddle_eta_measured_, paddle_eta_target_}));
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   Shoreline shore{nan, nan, nan, nan};
   if (layout_.slope > 0)
@@ -590,7 +643,8 @@ PetscErrorCode Simulation::record_probes() {
     max_runup_time_ = t_;
     max_runup_x_ = shore.body_x;
   }
-  PetscCall(runup_csv_.append({t_, shore.body_x, shore.body_y, r, shore.film_x, shore.film_y, shore.film_y - layout_.depth}));
+  PetscCall(
+      runup_csv_.append({t_, shore.body_x, shore.body_y, r, shore.film_x, shore.film_y, shore.film_y - layout_.depth}));
   if (layout_.crest) {
     const double q = overtopping_.sample(t_);
     PetscCall(overtopping_csv_.append({t_, overtopping_.volume_per_width(), q}));
@@ -598,8 +652,8 @@ PetscErrorCode Simulation::record_probes() {
   BreakerObservation b;
   PetscCall(breaker_.observe(comm_, p_, t_, wavemaker_ ? paddle_position(t_) : 0.0, &b));
   PetscCall(breaker_csv_.append({t_, static_cast<double>(b.covered_air_cells), b.tip_x, b.tip_y,
-                                  static_cast<double>(b.pocket_cells), b.pocket_front_x, b.pocket_y,
-                                  static_cast<double>(b.splash_particles), static_cast<double>(b.body_cells)}));
+                                 static_cast<double>(b.pocket_cells), b.pocket_front_x, b.pocket_y,
+                                 static_cast<double>(b.splash_particles), static_cast<double>(b.body_cells)}));
   PetscFunctionReturn(0);
 }
 
@@ -669,12 +723,15 @@ PetscErrorCode Simulation::solve_ppe() {
   PetscCall(ppe_.solve(p_, step_, solve_stats_, ev_.ppe_setup, ev_.ppe_solve, &converged));
   if (!converged) {
     char cause[320];
-    PetscCall(PetscSNPrintf(cause, sizeof cause, "The pressure Poisson solve failed: %s after %" PetscInt_FMT
-                            " iterations (residual norm %g); try a smaller -dt_max or -courant, or another -ksp_type/-pc_type "
-                            "(the most compressed fluid particle is reported)",
-                            KSPConvergedReasons[solve_stats_.reason], solve_stats_.iterations, (double)solve_stats_.residual_norm));
-    PetscCall(stop_at_extreme(PETSC_ERR_NOT_CONVERGED, cause, [this](std::size_t i) {
-      return is_fluid(p_.kind[i]) ? p_.n[i] : -1.0; }, step_ + 1, t_));
+    PetscCall(PetscSNPrintf(
+        cause, sizeof cause,
+        "The pressure Poisson solve failed: %s after %" PetscInt_FMT
+        " iterations (residual norm %g); try a smaller -dt_max or -courant, or another -ksp_type/-pc_type "
+        "(the most compressed fluid particle is reported)",
+        KSPConvergedReasons[solve_stats_.reason], solve_stats_.iterations, (double)solve_stats_.residual_norm));
+    PetscCall(stop_at_extreme(
+        PETSC_ERR_NOT_CONVERGED, cause, [this](std::size_t i) { return is_fluid(p_.kind[i]) ? p_.n[i] : -1.0; },
+        step_ + 1, t_));
   }
   if (mps_.clip_negative_pressure)
     for (std::size_t i = 0; i < p_.n_owned; ++i) p_.p[i] = std::max(p_.p[i], 0.0);
@@ -716,10 +773,10 @@ PetscErrorCode Simulation::shift_particles() {
   const NeighborList &near = pairs_within(c_.re_density);
   compute_particle_shift(p_, near, p_.free_surface.data(), params, mps_.d0, c_.re_density, c_.n0_density,
                          shift_x_.data(), shift_y_.data());
-  correct_field_for_shift(p_, near, c_.re_density, c_.n0_density, shift_x_.data(), shift_y_.data(), FieldNeighbors::kAll,
-                          p_.u.data(), shift_scratch_);
-  correct_field_for_shift(p_, near, c_.re_density, c_.n0_density, shift_x_.data(), shift_y_.data(), FieldNeighbors::kAll,
-                          p_.v.data(), shift_scratch_);
+  correct_field_for_shift(p_, near, c_.re_density, c_.n0_density, shift_x_.data(), shift_y_.data(),
+                          FieldNeighbors::kAll, p_.u.data(), shift_scratch_);
+  correct_field_for_shift(p_, near, c_.re_density, c_.n0_density, shift_x_.data(), shift_y_.data(),
+                          FieldNeighbors::kAll, p_.v.data(), shift_scratch_);
   apply_particle_shift(p_, shift_x_.data(), shift_y_.data());
   PetscCall(PetscLogEventEnd(ev_.correct, 0, 0, 0, 0));
   PetscFunctionReturn(0);
@@ -781,9 +838,12 @@ PetscErrorCode Simulation::remove_escaped() {
   for (const EscapedParticle &e : escaped_step_) {
     if (escaped_.first.size() >= EscapeRecord::kFirstKept) break;
     escaped_.first.push_back(e);
-    PetscCall(PetscPrintf(comm_, "  step %" PetscInt_FMT ", t = %.6f s: fluid particle %lld left the domain at (%.4g, %.4g) m and was removed%s\n",
-                          step_, t_, static_cast<long long>(e.id), e.x, e.y,
-                          escaped_.first.size() == EscapeRecord::kFirstKept ? " (further removals: step_log.csv and summary.json)" : ""));
+    PetscCall(PetscPrintf(
+        comm_,
+        "  step %" PetscInt_FMT
+        ", t = %.6f s: fluid particle %lld left the domain at (%.4g, %.4g) m and was removed%s\n",
+        step_, t_, static_cast<long long>(e.id), e.x, e.y,
+        escaped_.first.size() == EscapeRecord::kFirstKept ? " (further removals: step_log.csv and summary.json)" : ""));
   }
   PetscFunctionReturn(0);
 }
@@ -806,10 +866,12 @@ PetscErrorCode Simulation::check_state(const std::string &restored_from) {
   }
   PetscCallMPI(MPI_Allreduce(&local, &cause, 1, MPI_INT, MPI_MIN, comm_));
   if (cause == 3) PetscFunctionReturn(0);
-  std::string text = cause == 1 ? "A particle has a non-finite position, velocity or pressure" : "A particle left the domain";
+  std::string text =
+      cause == 1 ? "A particle has a non-finite position, velocity or pressure" : "A particle left the domain";
   if (cause == 2 && escape_policy_ == EscapePolicy::kStop)
-    text += layout_.crest ? " (over the crest's landward edge, the flume's end, water leaves: add -escaped_particles remove)"
-                          : " (-escaped_particles remove takes fluid that leaves out of the run instead)";
+    text += layout_.crest
+                ? " (over the crest's landward edge, the flume's end, water leaves: add -escaped_particles remove)"
+                : " (-escaped_particles remove takes fluid that leaves out of the run instead)";
   // A damaged or foreign checkpoint is not a failure of this run: say where the state came from.
   if (!restored_from.empty())
     text = "Checkpoint " + restored_from + " cannot be continued: " +
@@ -870,10 +932,10 @@ PetscErrorCode Simulation::prepare_output_dir() {
       for (const auto &entry : fs::directory_iterator(dir_path, ec)) {
         const std::string name = entry.path().filename().string();
         if (((name.rfind("step_", 0) == 0 || name.rfind("checkpoint_", 0) == 0) && entry.path().extension() == ".h5") ||
-            name == "particles.xmf" ||
-            name == "summary.json" || name == "step_log.csv" || name == "diagnostic_final.h5" ||
-            name == "runup.csv" || name == "gauges.csv" || name == "gauges_top_particle.csv" || name == "gauges_column_volume.csv" || name == "breaker.csv" || name == "pressure_probes.csv" ||
-            name == "overtopping.csv" || name == "paddle.csv")
+            name == "particles.xmf" || name == "summary.json" || name == "step_log.csv" ||
+            name == "diagnostic_final.h5" || name == "runup.csv" || name == "gauges.csv" ||
+            name == "gauges_top_particle.csv" || name == "gauges_column_volume.csv" || name == "breaker.csv" ||
+            name == "pressure_probes.csv" || name == "overtopping.csv" || name == "paddle.csv")
           fs::remove(entry.path(), ec);
       }
     }
@@ -931,7 +993,8 @@ PetscErrorCode Simulation::print_progress() {
   const double rate = wall > 0 ? step_ / wall : 0.0;
   const double eta = done > 0 ? wall * (1.0 - done) / done : 0.0;
   PetscCall(PetscPrintf(comm_,
-                        "  step %6" PetscInt_FMT "  t = %.4f s (%5.1f%%)  dt = %.3e s  umax = %.3f m/s  PPE its %3" PetscInt_FMT
+                        "  step %6" PetscInt_FMT
+                        "  t = %.4f s (%5.1f%%)  dt = %.3e s  umax = %.3f m/s  PPE its %3" PetscInt_FMT
                         "  %.1f steps/s  ETA %.0f s\n",
                         step_, t_, 100.0 * done, dt_, stats_.max_speed, stats_.last_ppe_iterations, rate, eta));
   PetscFunctionReturn(0);
@@ -945,11 +1008,17 @@ PetscErrorCode Simulation::write_summary() {
   for (std::size_t i = 0; i < p_.n_owned; ++i) ++by_kind_local[p_.kind[i]];
   PetscCallMPI(MPI_Reduce(by_kind_local, s.particles_by_kind, kNumKinds, MPI_INT64_T, MPI_SUM, 0, comm_));
   // Per-phase seconds over the time loop, max over ranks (the slowest rank sets the pace).
-  const std::pair<const char *, PetscLogEvent> phases[] = {
-      {"migrate", ev_.migrate},     {"ghosts", ev_.ghosts},           {"neighbor_search", ev_.neighbors},
-      {"explicit", ev_.explicit_stage}, {"number_density", ev_.number_density}, {"assemble", ev_.assemble},
-      {"ppe_setup", ev_.ppe_setup}, {"ppe_solve", ev_.ppe_solve},     {"correct", ev_.correct},
-      {"output", ev_.output},       {"rebalance", ev_.balance}};
+  const std::pair<const char *, PetscLogEvent> phases[] = {{"migrate", ev_.migrate},
+                                                           {"ghosts", ev_.ghosts},
+                                                           {"neighbor_search", ev_.neighbors},
+                                                           {"explicit", ev_.explicit_stage},
+                                                           {"number_density", ev_.number_density},
+                                                           {"assemble", ev_.assemble},
+                                                           {"ppe_setup", ev_.ppe_setup},
+                                                           {"ppe_solve", ev_.ppe_solve},
+                                                           {"correct", ev_.correct},
+                                                           {"output", ev_.output},
+                                                           {"rebalance", ev_.balance}};
   for (const auto &[name, event] : phases) {
     double local = 0.0;
     for (PetscLogStage stage : {ev_.stage_setup, ev_.stage_loop, ev_.stage_output}) {

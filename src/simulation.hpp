@@ -15,9 +15,6 @@
 #include "cases/drop_case.hpp"
 #include "cases/flume_case.hpp"
 #include "cases/standing_wave.hpp"
-#include "waves/paddle_absorption.hpp"
-#include "waves/piston_wavemaker.hpp"
-#include "waves/wave_params.hpp"
 #include "core/log_events.hpp"
 #include "core/params.hpp"
 #include "core/particles.hpp"
@@ -31,6 +28,9 @@
 #include "parallel/decomposition.hpp"
 #include "solver/ppe_solver.hpp"
 #include "solver/ppe_source.hpp"
+#include "waves/paddle_absorption.hpp"
+#include "waves/piston_wavemaker.hpp"
+#include "waves/wave_params.hpp"
 
 namespace mpsflume {
 
@@ -165,8 +165,8 @@ class Simulation {
   // gauges_column_volume.csv and gauges_top_particle.csv.
   PetscInt gauge_reading_ = 0;
   std::vector<double> gauge_column_eta_;
-  double gauge_window_ = 2.0;         // -gauge_window, the fraction's window radius [d0]
-  PetscInt runup_body_layers_ = 2;    // -runup_body_layers
+  double gauge_window_ = 2.0;       // -gauge_window, the fraction's window radius [d0]
+  PetscInt runup_body_layers_ = 2;  // -runup_body_layers
   CsvTable gauge_top_csv_, gauge_column_csv_;
   std::vector<double> pressure_probe_xy_;  // x1, y1, x2, y2, ... (m)
   std::vector<double> probe_pressure_;     // the last sample of each pressure probe (Pa)
@@ -184,10 +184,10 @@ class Simulation {
   PetscInt breaker_pocket_probes_ = 3;
   double breaker_window_ = 1.0;
   EscapePolicy escape_policy_ = EscapePolicy::kStop;
-  EscapeRecord escaped_;                            // global: the same on every rank
-  std::int64_t escaped_this_step_ = 0;              // global
+  EscapeRecord escaped_;                // global: the same on every rank
+  std::int64_t escaped_this_step_ = 0;  // global
   std::vector<EscapedParticle> escaped_local_, escaped_step_;
-  OvertoppingMeter overtopping_;                    // flume with a crest only
+  OvertoppingMeter overtopping_;  // flume with a crest only
   CsvTable overtopping_csv_;
   MpsConstants c_;
   // The Poisson source of -ppe_source, chosen once in read_options, and what it reads.
@@ -216,7 +216,7 @@ class Simulation {
   // Scratch arrays reused every step (no allocation in the loop once sized).
   std::vector<double> lap_u_, lap_v_, grad_x_, grad_y_, div_, n_start_, drag_x_, drag_y_;
   std::vector<double> rate_start_, rate_star_, ppe_rhs_;
-  std::vector<double> asymmetry_;  // auxiliary surface rule
+  std::vector<double> asymmetry_;   // auxiliary surface rule
   std::vector<double> ds_spacing_;  // -ds_reference local: each particle's local spacing (owned and ghosts)
   std::vector<double> shift_x_, shift_y_, shift_scratch_;  // -particle_shifting
   FreeSurfaceThresholds surface_thresholds_{};
@@ -229,9 +229,9 @@ class Simulation {
 
   CheckpointParams ckpt_;
   CheckpointSchedule ckpt_schedule_;
-  RunState restart_state_;        // as read from -restart, until run() has used it
+  RunState restart_state_;  // as read from -restart, until run() has used it
   bool restarted_ = false;
-  bool restart_in_place_ = false; // -restart names a checkpoint in -output_dir itself
+  bool restart_in_place_ = false;  // -restart names a checkpoint in -output_dir itself
   PetscInt restarts_ = 0;
   std::string last_checkpoint_;
   PetscInt last_checkpoint_step_ = -1;

@@ -33,9 +33,16 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
   const CsvNumber fixed6 = CsvNumber::fixed(6), g6 = CsvNumber::general(6), g9 = CsvNumber::general(9),
                   count = CsvNumber::integer();
   PetscCall(step_log_.open(dir / "step_log.csv",
-                           {{"step", count}, {"time", g9}, {"dt", g6}, {"ppe_iterations", count}, {"max_velocity", g6},
-                            {"particles", count}, {"wall_time", CsvNumber::fixed(4)}, {"kinetic_energy", g9},
-                            {"potential_energy", g9}, {"escaped", count}},
+                           {{"step", count},
+                            {"time", g9},
+                            {"dt", g6},
+                            {"ppe_iterations", count},
+                            {"max_velocity", g6},
+                            {"particles", count},
+                            {"wall_time", CsvNumber::fixed(4)},
+                            {"kinetic_energy", g9},
+                            {"potential_energy", g9},
+                            {"escaped", count}},
                            at(r.step_log_bytes)));
   if (!gauge_x_.empty()) {
     std::vector<CsvColumn> columns{{"time", fixed6}};
@@ -54,23 +61,33 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
     // shoreline_*: the water body's end (-runup_body_layers deep); film_*: the tip of any
     // water on the bed, a film stranded by the backwash included.
     PetscCall(runup_csv_.open(dir / "runup.csv",
-                              {{"time", fixed6}, {"shoreline_x", g6}, {"shoreline_y", g6}, {"runup", g6},
-                               {"film_x", g6}, {"film_y", g6}, {"film_runup", g6}},
+                              {{"time", fixed6},
+                               {"shoreline_x", g6},
+                               {"shoreline_y", g6},
+                               {"runup", g6},
+                               {"film_x", g6},
+                               {"film_y", g6},
+                               {"film_runup", g6}},
                               at(r.runup_bytes)));
     PetscCall(breaker_csv_.open(dir / "breaker.csv",
-                                {{"time", fixed6}, {"covered_air_cells", count}, {"jet_tip_x", g6}, {"jet_tip_y", g6},
-                                 {"pocket_cells", count}, {"pocket_front_x", g6}, {"pocket_y", g6},
-                                 {"splash_particles", count}, {"body_cells", count}},
+                                {{"time", fixed6},
+                                 {"covered_air_cells", count},
+                                 {"jet_tip_x", g6},
+                                 {"jet_tip_y", g6},
+                                 {"pocket_cells", count},
+                                 {"pocket_front_x", g6},
+                                 {"pocket_y", g6},
+                                 {"splash_particles", count},
+                                 {"body_cells", count}},
                                 at(r.breaker_bytes)));
     if (layout_.crest)
       PetscCall(overtopping_csv_.open(dir / "overtopping.csv",
                                       {{"time", fixed6}, {"volume_per_width", g9}, {"discharge", g9}},
                                       at(r.overtopping_bytes)));
     if (absorber_)
-      PetscCall(paddle_csv_.open(dir / "paddle.csv",
-                                 {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6},
-                                  {"eta_target", g6}},
-                                 at(r.paddle_bytes)));
+      PetscCall(paddle_csv_.open(
+          dir / "paddle.csv", {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6}, {"eta_target", g6}},
+          at(r.paddle_bytes)));
   }
   if (!pressure_probe_xy_.empty()) {
     std::vector<CsvColumn> columns{{"time", g9}};
@@ -95,7 +112,8 @@ PetscErrorCode Simulation::read_restart_file(Particles &restored, bool *same_lay
     flags[1] = flags[0] && fs::exists(out_.output_dir, ec) && fs::equivalent(parent, out_.output_dir, ec) ? 1 : 0;
   }
   PetscCallMPI(MPI_Bcast(flags, 2, MPI_INT, 0, comm_));
-  PetscCheck(flags[0], comm_, PETSC_ERR_FILE_OPEN, "Option -restart %s: no such checkpoint file", ckpt_.restart.c_str());
+  PetscCheck(flags[0], comm_, PETSC_ERR_FILE_OPEN, "Option -restart %s: no such checkpoint file",
+             ckpt_.restart.c_str());
   restart_in_place_ = flags[1] != 0;
   std::string written_options;
   PetscCall(read_checkpoint(comm_, ckpt_.restart, restored, restart_state_, &written_options, same_layout));
@@ -135,12 +153,13 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   max_runup_x_ = r.max_runup_x;
   breaker_.restore(r.breaker);
   if (absorber_) {
-    absorber_->restore({r.paddle_error_filtered, r.paddle_error_mean, r.paddle_correction, r.paddle_correction_velocity});
+    absorber_->restore(
+        {r.paddle_error_filtered, r.paddle_error_mean, r.paddle_correction, r.paddle_correction_velocity});
     paddle_eta_measured_ = r.paddle_eta_measured;
     paddle_eta_target_ = r.paddle_eta_target;
   }
   wall_reflections_ = rank_ == 0 ? r.wall_reflections : 0;  // a global sum, counted once
-  escaped_ = r.escaped;                                      // global, held by every rank
+  escaped_ = r.escaped;                                     // global, held by every rank
   overtopping_.restore(r.overtopping);
   stats_.outputs = static_cast<PetscInt>(r.outputs);
   stats_.ppe_iterations_sum = static_cast<PetscInt>(r.ppe_iterations_sum);
@@ -151,8 +170,9 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   last_checkpoint_ = ckpt_.restart;
   last_checkpoint_step_ = step_;
   if (wavemaker_ && wavemaker_->position(t_) != r.wavemaker_position)
-    PetscCall(PetscPrintf(comm_, "  WARNING: the paddle position at t = %.9g s is %.17g m, the checkpoint has %.17g m: "
-                                 "the wave options differ from the run that wrote it\n",
+    PetscCall(PetscPrintf(comm_,
+                          "  WARNING: the paddle position at t = %.9g s is %.17g m, the checkpoint has %.17g m: "
+                          "the wave options differ from the run that wrote it\n",
                           t_, wavemaker_->position(t_), r.wavemaker_position));
 
   // Outputs whose files are not here (a restart into another directory) are not indexed.
@@ -229,9 +249,9 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   // Attributes must be written with the same value on every rank: rank 0's clock and file
   // sizes are the ones that count.
   double wall = s.wall_elapsed;
-  std::int64_t *const sizes[] = {&s.step_log_bytes, &s.runup_bytes, &s.gauges_bytes, &s.gauges_top_bytes,
-                                 &s.gauges_column_bytes, &s.breaker_bytes, &s.pressure_probes_bytes,
-                                 &s.overtopping_bytes, &s.paddle_bytes};
+  std::int64_t *const sizes[] = {&s.step_log_bytes,        &s.runup_bytes,         &s.gauges_bytes,
+                                 &s.gauges_top_bytes,      &s.gauges_column_bytes, &s.breaker_bytes,
+                                 &s.pressure_probes_bytes, &s.overtopping_bytes,   &s.paddle_bytes};
   constexpr int n_sizes = sizeof(sizes) / sizeof(sizes[0]);
   std::int64_t bytes[n_sizes];
   for (int k = 0; k < n_sizes; ++k) bytes[k] = *sizes[k];
@@ -243,7 +263,8 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   PetscCall(write_checkpoint(comm_, out_.output_dir, p_, s, options_text_, 2, &last_checkpoint_));
   last_checkpoint_step_ = step_;
   PetscCall(PetscLogEventEnd(ev_.output, 0, 0, 0, 0));
-  PetscCall(PetscPrintf(comm_, "  step %" PetscInt_FMT ", t = %.6f s: checkpoint %s\n", step_, t_, last_checkpoint_.c_str()));
+  PetscCall(
+      PetscPrintf(comm_, "  step %" PetscInt_FMT ", t = %.6f s: checkpoint %s\n", step_, t_, last_checkpoint_.c_str()));
   PetscFunctionReturn(0);
 }
 

@@ -25,12 +25,13 @@ PetscErrorCode Simulation::stop_with_diagnostic(PetscErrorCode code, const std::
     const std::size_t i = static_cast<std::size_t>(local);
     // The cause's headline; its details and advice follow once, in the error itself.
     const std::string headline = cause.substr(0, cause.find_first_of(":;("));
-    PetscCall(PetscSynchronizedFPrintf(
-        comm_, PETSC_STDERR,
-        "[rank %d] step %" PetscInt_FMT ", t = %.9g s: particle id %lld (kind %d) at (%g, %g) m, velocity (%g, %g) m/s, "
-        "pressure %g Pa, number density %g n0: %s\n",
-        rank_, step, t, (long long)p_.id[i], (int)p_.kind[i], p_.x[i], p_.y[i], p_.u[i], p_.v[i], p_.p[i],
-        c_.n0_density > 0 ? p_.n[i] / c_.n0_density : 0.0, headline.c_str()));
+    PetscCall(PetscSynchronizedFPrintf(comm_, PETSC_STDERR,
+                                       "[rank %d] step %" PetscInt_FMT
+                                       ", t = %.9g s: particle id %lld (kind %d) at (%g, %g) m, velocity (%g, %g) m/s, "
+                                       "pressure %g Pa, number density %g n0: %s\n",
+                                       rank_, step, t, (long long)p_.id[i], (int)p_.kind[i], p_.x[i], p_.y[i], p_.u[i],
+                                       p_.v[i], p_.p[i], c_.n0_density > 0 ? p_.n[i] / c_.n0_density : 0.0,
+                                       headline.c_str()));
   }
   PetscCall(PetscSynchronizedFlush(comm_, PETSC_STDERR));
   // The rows of the series so far are complete and readable whatever happens next.
@@ -48,8 +49,7 @@ PetscErrorCode Simulation::stop_with_diagnostic(PetscErrorCode code, const std::
 }
 
 PetscErrorCode Simulation::stop_at_extreme(PetscErrorCode code, const std::string &cause,
-                                           const std::function<double(std::size_t)> &score, PetscInt step,
-                                           double t) {
+                                           const std::function<double(std::size_t)> &score, PetscInt step, double t) {
   PetscFunctionBeginUser;
   struct {
     double value;

@@ -10,8 +10,8 @@ namespace {
 constexpr unsigned char kEmpty = 0, kWater = 1;
 }
 
-void BreakerDetector::setup(const FlumeLayout &layout, double y_top, double cell, std::int64_t min_cells,
-                            double window, std::int64_t pocket_probes) {
+void BreakerDetector::setup(const FlumeLayout &layout, double y_top, double cell, std::int64_t min_cells, double window,
+                            std::int64_t pocket_probes) {
   layout_ = layout;
   pocket_probes_ = pocket_probes;
   window_ = window;
@@ -220,8 +220,8 @@ PetscErrorCode BreakerDetector::observe(MPI_Comm comm, const Particles &p, doubl
     } else if (events_.jet) {
       const bool in_place = o.pocket_cells >= 1 && o.pocket_front_x >= events_.jet_x - 5 * h_;
       events_.pocket_run = in_place ? events_.pocket_run + 1 : 0;
-      const bool closed = in_place && (o.pocket_cells >= min_cells_ ||
-                                       (pocket_probes_ > 0 && events_.pocket_run >= pocket_probes_));
+      const bool closed =
+          in_place && (o.pocket_cells >= min_cells_ || (pocket_probes_ > 0 && events_.pocket_run >= pocket_probes_));
       if (closed) {
         events_.touchdown = true;
         events_.touchdown_time = t;

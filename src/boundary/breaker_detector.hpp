@@ -49,10 +49,10 @@ namespace mpsflume {
 struct BreakerObservation {
   double time = 0.0;
   std::int64_t covered_air_cells = 0;
-  double tip_x = 0.0, tip_y = 0.0;       // jet tip (NaN without covered air)
-  std::int64_t pocket_cells = 0;         // largest enclosed air pocket
+  double tip_x = 0.0, tip_y = 0.0;              // jet tip (NaN without covered air)
+  std::int64_t pocket_cells = 0;                // largest enclosed air pocket
   double pocket_front_x = 0.0, pocket_y = 0.0;  // its shoreward edge and mean height (NaN without)
-  std::int64_t splash_particles = 0;     // fluid particles outside the body (above the bed)
+  std::int64_t splash_particles = 0;            // fluid particles outside the body (above the bed)
   std::int64_t body_cells = 0;
 };
 

@@ -43,7 +43,8 @@ PetscErrorCode gather_escaped(MPI_Comm comm, const std::vector<EscapedParticle> 
   }
   all.resize(static_cast<std::size_t>(total) / sizeof(EscapedParticle));
   if (total > 0)
-    PetscCallMPI(MPI_Allgatherv(local.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, comm));
+    PetscCallMPI(
+        MPI_Allgatherv(local.data(), bytes, MPI_BYTE, all.data(), counts.data(), displs.data(), MPI_BYTE, comm));
   std::sort(all.begin(), all.end(), [](const EscapedParticle &a, const EscapedParticle &b) { return a.id < b.id; });
   PetscFunctionReturn(0);
 }

@@ -65,7 +65,8 @@ PetscErrorCode measure_water_level(MPI_Comm comm, const Particles &p, const std:
   const std::size_t ng = gauge_x.size();
   PetscCheck(floor_y.size() == ng, comm, PETSC_ERR_ARG_SIZ, "Water level: %zu gauges but %zu floor heights", ng,
              floor_y.size());
-  PetscCheck(radius >= d0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Water level: window radius %g m below d0 = %g m", radius, d0);
+  PetscCheck(radius >= d0, comm, PETSC_ERR_ARG_OUTOFRANGE, "Water level: window radius %g m below d0 = %g m", radius,
+             d0);
   level.assign(ng, kNaN);
   if (ng == 0) PetscFunctionReturn(0);
   const double dy = d0 / 8;  // samples: a crossing is interpolated to well under d0 / 100
@@ -90,9 +91,10 @@ PetscErrorCode measure_water_level(MPI_Comm comm, const Particles &p, const std:
     first[g + 1] = first[g] + n;
   }
   const std::int64_t total = first[ng];
-  PetscCheck(total <= kMaxBins, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "Surface gauges: the fluid in the gauge windows spans %lld samples of d0/8 in height; a particle has run away",
-             (long long)total);
+  PetscCheck(
+      total <= kMaxBins, comm, PETSC_ERR_ARG_OUTOFRANGE,
+      "Surface gauges: the fluid in the gauge windows spans %lld samples of d0/8 in height; a particle has run away",
+      (long long)total);
   if (total == 0) PetscFunctionReturn(0);
 
   std::vector<double> phi(total, 0.0);
@@ -160,7 +162,8 @@ PetscErrorCode measure_surface_elevation(MPI_Comm comm, const Particles &p, cons
   std::vector<std::int64_t> first(ng + 1, 0);
   for (std::size_t g = 0; g < ng; ++g) {
     std::int64_t nb = 0;
-    if (std::isfinite(extent[2 * g])) nb = static_cast<std::int64_t>(std::floor((-extent[2 * g + 1] - extent[2 * g]) / d0)) + 1;
+    if (std::isfinite(extent[2 * g]))
+      nb = static_cast<std::int64_t>(std::floor((-extent[2 * g + 1] - extent[2 * g]) / d0)) + 1;
     first[g + 1] = first[g] + nb;
   }
   const std::int64_t total = first[ng];

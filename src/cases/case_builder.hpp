@@ -31,8 +31,8 @@ class LatticeSink {
 };
 
 struct CaseGeometry {
-  DomainBox box;         // particles outside it have left the domain
-  std::string summary;   // one line for the run log
+  DomainBox box;        // particles outside it have left the domain
+  std::string summary;  // one line for the run log
   // The fastest flow the case can make before it has made it (m/s): 2 sqrt(g D) over water
   // D deep (the dam-break front; above any wave's celerity in that depth), the drop's start
   // speed at its rim. The step cap -dt_max_courant reads it, so that the step follows d0

@@ -9,8 +9,11 @@ namespace mpsflume {
 PetscErrorCode read_drop_params(MPI_Comm comm, const MpsParams &mps, bool is_drop_case, DropParams &p) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Elliptical drop", nullptr);
-  PetscCall(PetscOptionsReal("-drop_radius", "Radius R of the initially circular drop [m], > 0, and >= 3 d0 in the drop case", nullptr, p.radius, &p.radius, nullptr));
-  PetscCall(PetscOptionsReal("-drop_strain_rate", "Initial strain rate A0 of u = -A0 x, v = A0 y [1/s], >= 0", nullptr, p.strain_rate, &p.strain_rate, nullptr));
+  PetscCall(PetscOptionsReal("-drop_radius",
+                             "Radius R of the initially circular drop [m], > 0, and >= 3 d0 in the drop case", nullptr,
+                             p.radius, &p.radius, nullptr));
+  PetscCall(PetscOptionsReal("-drop_strain_rate", "Initial strain rate A0 of u = -A0 x, v = A0 y [1/s], >= 0", nullptr,
+                             p.strain_rate, &p.strain_rate, nullptr));
   PetscOptionsEnd();
   MPSFLUME_CHECK_RANGE(comm, p.radius > 0 && std::isfinite(p.radius), "-drop_radius", p.radius, "drop_radius > 0");
   MPSFLUME_CHECK_RANGE(comm, p.strain_rate >= 0 && std::isfinite(p.strain_rate), "-drop_strain_rate", p.strain_rate,
@@ -18,7 +21,8 @@ PetscErrorCode read_drop_params(MPI_Comm comm, const MpsParams &mps, bool is_dro
   // Fewer than 3 spacings leave no particle with a full neighbourhood: the whole drop would
   // be free surface, at zero pressure.
   if (is_drop_case)
-    MPSFLUME_CHECK_RANGE(comm, p.radius >= 3 * mps.d0, "-drop_radius", p.radius, "drop_radius >= 3 d0 = %g m", 3 * mps.d0);
+    MPSFLUME_CHECK_RANGE(comm, p.radius >= 3 * mps.d0, "-drop_radius", p.radius, "drop_radius >= 3 d0 = %g m",
+                         3 * mps.d0);
   PetscFunctionReturn(0);
 }
 
@@ -50,8 +54,9 @@ PetscErrorCode build_drop_case(MPI_Comm comm, const DropParams &drop, const MpsP
   geometry.box.ymin = -half_h;
   geometry.box.ymax = half_h;
   char line[256];
-  PetscCall(PetscSNPrintf(line, sizeof(line), "drop: radius %g m, strain rate %g 1/s, %lld particles, domain %g m x %g m",
-                          R, A0, (long long)sink.count_global(), 2 * half_w, 2 * half_h));
+  PetscCall(PetscSNPrintf(line, sizeof(line),
+                          "drop: radius %g m, strain rate %g 1/s, %lld particles, domain %g m x %g m", R, A0,
+                          (long long)sink.count_global(), 2 * half_w, 2 * half_h));
   geometry.summary = line;
   geometry.reference_speed = A0 * R;
   PetscFunctionReturn(0);

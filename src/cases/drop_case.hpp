@@ -13,8 +13,8 @@
 namespace mpsflume {
 
 struct DropParams {
-  double radius = 1.0;        // R (m)
-  double strain_rate = 100.0; // A0 (1/s)
+  double radius = 1.0;         // R (m)
+  double strain_rate = 100.0;  // A0 (1/s)
 };
 
 // Collective. Reads -drop_radius and -drop_strain_rate and checks their ranges; with

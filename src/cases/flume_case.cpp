@@ -13,7 +13,9 @@ namespace mpsflume {
 namespace {
 
 // Shortest length that lets the slope rise `rise` above the flat bottom.
-double length_for_rise(const FlumeParams &f, double rise) { return f.flat_length + rise / f.slope; }
+double length_for_rise(const FlumeParams &f, double rise) {
+  return f.flat_length + rise / f.slope;
+}
 
 }  // namespace
 
@@ -52,39 +54,83 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
   const double d0 = mps.d0;
   double start = p.permeable_start;  // outside the block: PetscOptionsEnd closes a scope
   PetscOptionsBegin(comm, nullptr, "Flume with slope and permeable layer", nullptr);
-  PetscCall(PetscOptionsReal("-flume_depth", "Still-water depth at the wavemaker [m], >= 2 d0", nullptr, p.depth, &p.depth, nullptr));
-  PetscCall(PetscOptionsReal("-flume_flat_length", "Flat bottom from the paddle's rest position to the slope toe [m], > 0", nullptr, p.flat_length, &p.flat_length, nullptr));
-  PetscCall(PetscOptionsReal("-flume_slope", "Slope gradient (0.1 is 1/10) [-], 0 (flat channel to the end wall) or 0 < slope <= 1", nullptr, p.slope, &p.slope, nullptr));
-  PetscCall(PetscOptionsReal("-flume_runup_height", "Height the slope must rise above still water before the end wall [m], >= 0", nullptr, p.runup_height, &p.runup_height, nullptr));
-  PetscCall(PetscOptionsReal("-flume_length", "Paddle rest position to the end wall [m], 0 (automatic: toe + (depth + runup_height) / slope) or at least that", nullptr, p.length, &p.length, nullptr));
-  PetscCall(PetscOptionsReal("-flume_wall_height", "Paddle and end wall tops above still water [m], >= d0", nullptr, p.wall_height, &p.wall_height, nullptr));
-  PetscCall(PetscOptionsReal("-flume_paddle_clearance", "Empty flat bed behind the paddle's rest position for its back stroke [m], >= 0", nullptr, p.paddle_clearance, &p.paddle_clearance, nullptr));
-  PetscCall(PetscOptionsReal("-permeable_thickness", "Permeable layer thickness normal to the slope [m], 0 (no layer) or d0 <= thickness < flume_depth", nullptr, p.permeable_thickness, &p.permeable_thickness, nullptr));
+  PetscCall(PetscOptionsReal("-flume_depth", "Still-water depth at the wavemaker [m], >= 2 d0", nullptr, p.depth,
+                             &p.depth, nullptr));
+  PetscCall(PetscOptionsReal("-flume_flat_length",
+                             "Flat bottom from the paddle's rest position to the slope toe [m], > 0", nullptr,
+                             p.flat_length, &p.flat_length, nullptr));
+  PetscCall(PetscOptionsReal("-flume_slope",
+                             "Slope gradient (0.1 is 1/10) [-], 0 (flat channel to the end wall) or 0 < slope <= 1",
+                             nullptr, p.slope, &p.slope, nullptr));
+  PetscCall(PetscOptionsReal("-flume_runup_height",
+                             "Height the slope must rise above still water before the end wall [m], >= 0", nullptr,
+                             p.runup_height, &p.runup_height, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-flume_length",
+      "Paddle rest position to the end wall [m], 0 (automatic: toe + (depth + runup_height) / slope) or at least that",
+      nullptr, p.length, &p.length, nullptr));
+  PetscCall(PetscOptionsReal("-flume_wall_height", "Paddle and end wall tops above still water [m], >= d0", nullptr,
+                             p.wall_height, &p.wall_height, nullptr));
+  PetscCall(PetscOptionsReal("-flume_paddle_clearance",
+                             "Empty flat bed behind the paddle's rest position for its back stroke [m], >= 0", nullptr,
+                             p.paddle_clearance, &p.paddle_clearance, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-permeable_thickness",
+      "Permeable layer thickness normal to the slope [m], 0 (no layer) or d0 <= thickness < flume_depth", nullptr,
+      p.permeable_thickness, &p.permeable_thickness, nullptr));
   // The start follows the toe unless given, so -flume_flat_length alone moves both.
   const double start_default = p.permeable_start < 0 ? p.flat_length : p.permeable_start;
   start = start_default;
-  PetscCall(PetscOptionsReal("-permeable_start", "x where the permeable layer begins [m], on the slope: flume_flat_length <= start < flume_length (default: the toe)", nullptr, start_default, &start, nullptr));
-  PetscCall(PetscOptionsReal("-permeable_cd", "Drag coefficient C_D of the layer (eq. 10) [-], > 0", nullptr, p.permeable_cd, &p.permeable_cd, nullptr));
-  PetscCall(PetscOptionsReal("-permeable_alpha", "Radius of the velocity average u_bar (eq. 10) [d0], 0 < alpha <= max(re_density, re_laplacian)", nullptr, p.permeable_alpha, &p.permeable_alpha, nullptr));
-  PetscCall(PetscOptionsReal("-permeable_grain_size", "Drag length D of the layer (eq. 10) [m], 0 (d0) or > 0", nullptr, p.permeable_grain_size, &p.permeable_grain_size, nullptr));
-  PetscCall(PetscOptionsReal("-damping_length", "Absorbing zone before the end wall [m], 0 (none) or 0 < length < flume_length - flume_flat_length on a slope, < flume_length on a flat channel", nullptr, p.damping_length, &p.damping_length, nullptr));
-  PetscCall(PetscOptionsReal("-damping_rate", "Velocity relaxation rate at the end wall, ramped up quadratically over the zone [1/s], > 0", nullptr, p.damping_rate, &p.damping_rate, nullptr));
-  PetscCall(PetscOptionsReal("-flume_crest_height", "Crest at the slope's top, above still water, where the flume ends without an end wall (overtopping) [m], 0 (no crest) or d0 <= height <= flume_runup_height", nullptr, p.crest_height, &p.crest_height, nullptr));
-  PetscCall(PetscOptionsReal("-flume_crest_width", "Horizontal crest from the slope's top to the flume's landward end [m], > 0", nullptr, p.crest_width, &p.crest_width, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-permeable_start",
+      "x where the permeable layer begins [m], on the slope: flume_flat_length <= start < flume_length (default: the toe)",
+      nullptr, start_default, &start, nullptr));
+  PetscCall(PetscOptionsReal("-permeable_cd", "Drag coefficient C_D of the layer (eq. 10) [-], > 0", nullptr,
+                             p.permeable_cd, &p.permeable_cd, nullptr));
+  PetscCall(
+      PetscOptionsReal("-permeable_alpha",
+                       "Radius of the velocity average u_bar (eq. 10) [d0], 0 < alpha <= max(re_density, re_laplacian)",
+                       nullptr, p.permeable_alpha, &p.permeable_alpha, nullptr));
+  PetscCall(PetscOptionsReal("-permeable_grain_size", "Drag length D of the layer (eq. 10) [m], 0 (d0) or > 0", nullptr,
+                             p.permeable_grain_size, &p.permeable_grain_size, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-damping_length",
+      "Absorbing zone before the end wall [m], 0 (none) or 0 < length < flume_length - flume_flat_length on a slope, < flume_length on a flat channel",
+      nullptr, p.damping_length, &p.damping_length, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-damping_rate", "Velocity relaxation rate at the end wall, ramped up quadratically over the zone [1/s], > 0",
+      nullptr, p.damping_rate, &p.damping_rate, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-flume_crest_height",
+      "Crest at the slope's top, above still water, where the flume ends without an end wall (overtopping) [m], 0 (no crest) or d0 <= height <= flume_runup_height",
+      nullptr, p.crest_height, &p.crest_height, nullptr));
+  PetscCall(PetscOptionsReal("-flume_crest_width",
+                             "Horizontal crest from the slope's top to the flume's landward end [m], > 0", nullptr,
+                             p.crest_width, &p.crest_width, nullptr));
   PetscOptionsEnd();
   p.permeable_start = start;
 
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.depth) && p.depth >= 2 * d0, "-flume_depth", p.depth, "flume_depth >= 2 d0 = %g m", 2 * d0);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.flat_length) && p.flat_length > 0, "-flume_flat_length", p.flat_length, "flume_flat_length > 0");
-  MPSFLUME_CHECK_RANGE(comm, p.slope >= 0 && p.slope <= 1, "-flume_slope", p.slope, "0 (flat channel) or 0 < flume_slope <= 1");
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.runup_height) && p.runup_height >= 0, "-flume_runup_height", p.runup_height, "flume_runup_height >= 0");
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.crest_height) && (p.crest_height == 0 || (p.crest_height >= d0 && p.crest_height <= p.runup_height)),
-                       "-flume_crest_height", p.crest_height, "0 (no crest) or d0 = %g m <= flume_crest_height <= flume_runup_height = %g m",
-                       d0, p.runup_height);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.crest_width) && p.crest_width > 0, "-flume_crest_width", p.crest_width, "flume_crest_width > 0");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.depth) && p.depth >= 2 * d0, "-flume_depth", p.depth,
+                       "flume_depth >= 2 d0 = %g m", 2 * d0);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.flat_length) && p.flat_length > 0, "-flume_flat_length", p.flat_length,
+                       "flume_flat_length > 0");
+  MPSFLUME_CHECK_RANGE(comm, p.slope >= 0 && p.slope <= 1, "-flume_slope", p.slope,
+                       "0 (flat channel) or 0 < flume_slope <= 1");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.runup_height) && p.runup_height >= 0, "-flume_runup_height",
+                       p.runup_height, "flume_runup_height >= 0");
+  MPSFLUME_CHECK_RANGE(comm,
+                       std::isfinite(p.crest_height) &&
+                           (p.crest_height == 0 || (p.crest_height >= d0 && p.crest_height <= p.runup_height)),
+                       "-flume_crest_height", p.crest_height,
+                       "0 (no crest) or d0 = %g m <= flume_crest_height <= flume_runup_height = %g m", d0,
+                       p.runup_height);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.crest_width) && p.crest_width > 0, "-flume_crest_width", p.crest_width,
+                       "flume_crest_width > 0");
   if (p.crest_height > 0) {
-    MPSFLUME_CHECK_RANGE(comm, p.slope > 0, "-flume_slope", p.slope, "0 < flume_slope <= 1 with -flume_crest_height > 0 (the crest tops a slope)");
-    MPSFLUME_CHECK_RANGE(comm, p.length == 0, "-flume_length", p.length, "0 with -flume_crest_height > 0 (the crest's landward edge ends the flume)");
+    MPSFLUME_CHECK_RANGE(comm, p.slope > 0, "-flume_slope", p.slope,
+                         "0 < flume_slope <= 1 with -flume_crest_height > 0 (the crest tops a slope)");
+    MPSFLUME_CHECK_RANGE(comm, p.length == 0, "-flume_length", p.length,
+                         "0 with -flume_crest_height > 0 (the crest's landward edge ends the flume)");
     MPSFLUME_CHECK_RANGE(comm, p.permeable_thickness == 0, "-permeable_thickness", p.permeable_thickness,
                          "0 with -flume_crest_height > 0 (the crest is built on an impermeable slope)");
     p.length = length_for_rise(p, p.depth + p.crest_height) + p.crest_width;
@@ -98,30 +144,47 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
     p.flat_length = p.length;
   }
   // A crest sets the length itself (above), below the slope's top.
-  const double min_length = p.crest_height > 0 ? p.length : p.slope > 0 ? length_for_rise(p, p.depth + p.runup_height) : p.length;
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.length) && (p.length == 0 || p.length >= min_length * (1 - 1e-12)), "-flume_length", p.length,
-                       "0 (automatic) or flume_length >= flume_flat_length + (flume_depth + flume_runup_height) / flume_slope = %g m, "
-                       "so that the slope top is flume_runup_height above still water", min_length);
+  const double min_length = p.crest_height > 0 ? p.length
+                            : p.slope > 0      ? length_for_rise(p, p.depth + p.runup_height)
+                                               : p.length;
+  MPSFLUME_CHECK_RANGE(
+      comm, std::isfinite(p.length) && (p.length == 0 || p.length >= min_length * (1 - 1e-12)), "-flume_length",
+      p.length,
+      "0 (automatic) or flume_length >= flume_flat_length + (flume_depth + flume_runup_height) / flume_slope = %g m, "
+      "so that the slope top is flume_runup_height above still water",
+      min_length);
   if (p.length == 0) p.length = min_length;
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.wall_height) && p.wall_height >= d0, "-flume_wall_height", p.wall_height, "flume_wall_height >= d0 = %g m", d0);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.paddle_clearance) && p.paddle_clearance >= 0, "-flume_paddle_clearance", p.paddle_clearance, "flume_paddle_clearance >= 0");
-  MPSFLUME_CHECK_RANGE(comm, p.permeable_thickness == 0 || (p.permeable_thickness >= d0 && p.permeable_thickness < p.depth), "-permeable_thickness",
-                       p.permeable_thickness, "0 (no layer) or d0 = %g m <= permeable_thickness < flume_depth = %g m", d0, p.depth);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.wall_height) && p.wall_height >= d0, "-flume_wall_height", p.wall_height,
+                       "flume_wall_height >= d0 = %g m", d0);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.paddle_clearance) && p.paddle_clearance >= 0, "-flume_paddle_clearance",
+                       p.paddle_clearance, "flume_paddle_clearance >= 0");
+  MPSFLUME_CHECK_RANGE(comm,
+                       p.permeable_thickness == 0 || (p.permeable_thickness >= d0 && p.permeable_thickness < p.depth),
+                       "-permeable_thickness", p.permeable_thickness,
+                       "0 (no layer) or d0 = %g m <= permeable_thickness < flume_depth = %g m", d0, p.depth);
   if (p.permeable_thickness > 0)
-    MPSFLUME_CHECK_RANGE(comm, p.permeable_start >= p.flat_length && p.permeable_start < p.length, "-permeable_start", p.permeable_start,
-                         "a point of the slope: flume_flat_length = %g m <= permeable_start < flume_length = %g m", p.flat_length, p.length);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_cd) && p.permeable_cd > 0, "-permeable_cd", p.permeable_cd, "permeable_cd > 0");
+    MPSFLUME_CHECK_RANGE(comm, p.permeable_start >= p.flat_length && p.permeable_start < p.length, "-permeable_start",
+                         p.permeable_start,
+                         "a point of the slope: flume_flat_length = %g m <= permeable_start < flume_length = %g m",
+                         p.flat_length, p.length);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_cd) && p.permeable_cd > 0, "-permeable_cd", p.permeable_cd,
+                       "permeable_cd > 0");
   const double alpha_max = std::max(mps.re_density, mps.re_laplacian);
-  MPSFLUME_CHECK_RANGE(comm, p.permeable_alpha > 0 && p.permeable_alpha <= alpha_max, "-permeable_alpha", p.permeable_alpha,
-                       "0 < permeable_alpha <= max(re_density, re_laplacian) = %g (u_bar reads the step's neighbour list)", alpha_max);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_grain_size) && p.permeable_grain_size >= 0, "-permeable_grain_size",
-                       p.permeable_grain_size, "0 (d0) or permeable_grain_size > 0");
+  MPSFLUME_CHECK_RANGE(
+      comm, p.permeable_alpha > 0 && p.permeable_alpha <= alpha_max, "-permeable_alpha", p.permeable_alpha,
+      "0 < permeable_alpha <= max(re_density, re_laplacian) = %g (u_bar reads the step's neighbour list)", alpha_max);
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_grain_size) && p.permeable_grain_size >= 0,
+                       "-permeable_grain_size", p.permeable_grain_size, "0 (d0) or permeable_grain_size > 0");
   if (p.permeable_grain_size == 0) p.permeable_grain_size = d0;
   const double zone_max = p.slope > 0 ? p.length - p.flat_length : p.length;
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.damping_length) && p.damping_length >= 0 && p.damping_length < zone_max,
-                       "-damping_length", p.damping_length, "0 (none) or 0 < damping_length < %g m (the %s)", zone_max,
-                       p.slope > 0 ? "slope's length" : "channel's length");
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.damping_rate) && p.damping_rate > 0, "-damping_rate", p.damping_rate, "damping_rate > 0");
+  MPSFLUME_CHECK_RANGE(comm,
+                       std::isfinite(p.damping_length) && p.damping_length >= 0 &&
+                               p.damping_length<zone_max, "-damping_length", p.damping_length,
+                                                "0 (none) or 0 < damping_length < %g m (the %s)", zone_max, p.slope> 0
+                           ? "slope's length"
+                           : "channel's length");
+  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.damping_rate) && p.damping_rate > 0, "-damping_rate", p.damping_rate,
+                       "damping_rate > 0");
   PetscFunctionReturn(0);
 }
 
@@ -142,27 +205,36 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   const double d0 = mps.d0;
   // The reader checks every key; the checks here guard callers (tests) that fill the
   // structs themselves, and the defaults left unresolved there resolve as the reader would.
-  const std::int64_t nd = walls.dummy_rows > 0 ? walls.dummy_rows : static_cast<std::int64_t>(std::ceil(mps.re_density));
+  const std::int64_t nd =
+      walls.dummy_rows > 0 ? walls.dummy_rows : static_cast<std::int64_t>(std::ceil(mps.re_density));
   {
     const bool flat_bed = flume.slope == 0;
-    const double span = flume.length > 0 || flat_bed ? flume.length : length_for_rise(flume, flume.depth + flume.runup_height);
+    const double span =
+        flume.length > 0 || flat_bed ? flume.length : length_for_rise(flume, flume.depth + flume.runup_height);
     const double rows = (nd + 2) * d0;
-    const double top = std::max(flume.depth + std::max(flume.wall_height, 0.0), flume.slope * (span - flume.flat_length));
-    PetscCall(check_particle_budget(comm, mps, flume.paddle_clearance + span + 2 * rows,
-                                    top + flume.permeable_thickness * std::sqrt(1 + flume.slope * flume.slope) + 2 * rows, "flume"));
+    const double top =
+        std::max(flume.depth + std::max(flume.wall_height, 0.0), flume.slope * (span - flume.flat_length));
+    PetscCall(check_particle_budget(
+        comm, mps, flume.paddle_clearance + span + 2 * rows,
+        top + flume.permeable_thickness * std::sqrt(1 + flume.slope * flume.slope) + 2 * rows, "flume"));
   }
   const std::int64_t ny_water = std::llround(flume.depth / d0);
-  PetscCheck(ny_water >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "The flume depth %g m holds fewer than 2 rows at -d0 %g", flume.depth, d0);
-  PetscCheck(flume.slope >= 0 && flume.flat_length > 0 && (flume.slope > 0 || flume.length > 0), comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "The flume needs flume_slope >= 0, flume_flat_length > 0 and, on a flat channel, flume_length > 0 (got %g, %g, %g)",
-             flume.slope, flume.flat_length, flume.length);
+  PetscCheck(ny_water >= 2, comm, PETSC_ERR_ARG_OUTOFRANGE, "The flume depth %g m holds fewer than 2 rows at -d0 %g",
+             flume.depth, d0);
+  PetscCheck(
+      flume.slope >= 0 && flume.flat_length > 0 && (flume.slope > 0 || flume.length > 0), comm,
+      PETSC_ERR_ARG_OUTOFRANGE,
+      "The flume needs flume_slope >= 0, flume_flat_length > 0 and, on a flat channel, flume_length > 0 (got %g, %g, %g)",
+      flume.slope, flume.flat_length, flume.length);
   const bool flat = flume.slope == 0;
   const bool crest = !flat && flume.crest_height > 0;
   // A crest sits on whole rows above the lattice's still-water line.
-  const double crest_y = crest ? (ny_water + std::max<std::int64_t>(1, std::llround(flume.crest_height / d0))) * d0 : 0.0;
+  const double crest_y =
+      crest ? (ny_water + std::max<std::int64_t>(1, std::llround(flume.crest_height / d0))) * d0 : 0.0;
   const double rise = flat ? 0.0 : crest ? crest_y : flume.depth + flume.runup_height;
-  const double length = crest ? length_for_rise(flume, crest_y) + flume.crest_width
-                              : flume.length > 0 ? flume.length : length_for_rise(flume, rise);
+  const double length = crest              ? length_for_rise(flume, crest_y) + flume.crest_width
+                        : flume.length > 0 ? flume.length
+                                           : length_for_rise(flume, rise);
   // The end wall face on a lattice line makes it a column of nodes like the tank's walls.
   const std::int64_t k_end = static_cast<std::int64_t>(std::ceil(length / d0 - 1e-9));
 
@@ -180,9 +252,10 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
     L.x_crest_land = L.x_end;
   }
   const double bed_top = crest ? crest_y : L.slope * (L.x_end - L.x_toe);
-  PetscCheck(bed_top >= rise * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "The slope ends at y = %g m, below flume_depth + flume_runup_height = %g m: lengthen -flume_length (%g m) to at least %g m",
-             bed_top, rise, length, flat ? length : length_for_rise(flume, rise));
+  PetscCheck(
+      bed_top >= rise * (1 - 1e-12), comm, PETSC_ERR_ARG_OUTOFRANGE,
+      "The slope ends at y = %g m, below flume_depth + flume_runup_height = %g m: lengthen -flume_length (%g m) to at least %g m",
+      bed_top, rise, length, flat ? length : length_for_rise(flume, rise));
   L.wall_top = L.depth + flume.wall_height;
   if (flume.damping_length > 0) {
     L.damping_start = L.x_end - flume.damping_length;
@@ -197,9 +270,10 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
     L.permeable_thickness = flume.permeable_thickness;
     L.permeable_start = flume.permeable_start < 0 ? L.x_toe : flume.permeable_start;
     L.permeable_drop = flume.permeable_thickness * std::sqrt(1 + L.slope * L.slope);
-    PetscCheck(L.permeable_start >= L.x_toe && L.permeable_start < L.x_end, comm, PETSC_ERR_ARG_OUTOFRANGE,
-               "Option -permeable_start = %g is out of range: allowed flume_flat_length = %g m <= permeable_start < %g m",
-               L.permeable_start, L.x_toe, L.x_end);
+    PetscCheck(
+        L.permeable_start >= L.x_toe && L.permeable_start < L.x_end, comm, PETSC_ERR_ARG_OUTOFRANGE,
+        "Option -permeable_start = %g is out of range: allowed flume_flat_length = %g m <= permeable_start < %g m",
+        L.permeable_start, L.x_toe, L.x_end);
     PetscCheck(flume.permeable_thickness < flume.depth, comm, PETSC_ERR_ARG_OUTOFRANGE,
                "Option -permeable_thickness = %g is out of range: allowed permeable_thickness < flume_depth = %g m",
                flume.permeable_thickness, flume.depth);
@@ -278,7 +352,8 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
                   L.permeable_start);
   char end[160];
   if (crest)
-    std::snprintf(end, sizeof(end), "crest %g m above still water from x = %g m to its landward edge, the flume's end, at x = %g m",
+    std::snprintf(end, sizeof(end),
+                  "crest %g m above still water from x = %g m to its landward edge, the flume's end, at x = %g m",
                   L.crest_y - L.depth, L.x_crest, L.x_end);
   else
     std::snprintf(end, sizeof(end), "end wall at x = %g m", L.x_end);
@@ -286,10 +361,9 @@ PetscErrorCode build_flume_case_share(MPI_Comm comm, int rank, int size, const F
   std::snprintf(line, sizeof(line),
                 "flume: depth %g m, toe at x = %g m, slope %g, %s%s; %lld particles: "
                 "%lld fluid (%lld permeable), %lld wall, %lld dummy, %lld wavemaker wall, %lld wavemaker dummy",
-                L.depth, L.x_toe, L.slope, end, layer, (long long)sink.count_global(),
-                (long long)L.count[kFluid], (long long)L.count_permeable, (long long)L.count[kWall],
-                (long long)L.count[kDummy], (long long)L.count[kWavemakerWall],
-                (long long)L.count[kWavemakerDummy]);
+                L.depth, L.x_toe, L.slope, end, layer, (long long)sink.count_global(), (long long)L.count[kFluid],
+                (long long)L.count_permeable, (long long)L.count[kWall], (long long)L.count[kDummy],
+                (long long)L.count[kWavemakerWall], (long long)L.count[kWavemakerDummy]);
   geometry.summary = line;
   if (mps.gravity > 0.0) geometry.reference_speed = 2.0 * std::sqrt(mps.gravity * L.depth);
   layout = L;

@@ -55,22 +55,22 @@ namespace mpsflume {
 // With flume_slope = 0 the bed is flat from the paddle to the end wall (the uniform-depth
 // channel): flume_length is then required and there is no toe, layer or runup.
 struct FlumeParams {
-  double depth = 0.25;            // still-water depth at the wavemaker (m)
-  double flat_length = 1.0;       // paddle rest position to slope toe (m)
-  double slope = 0.1;             // gradient (0.1 is 1/10)
-  double length = 0.0;            // paddle rest position to end wall (m); 0: automatic
-  double runup_height = 0.15;     // slope must rise this far above still water (m)
-  double wall_height = 0.2;       // paddle and end wall tops above still water (m)
-  double paddle_clearance = 0.15; // empty bed behind the paddle for its back stroke (m)
-  double permeable_thickness = 0.0;  // normal to the slope (m); 0: no layer
-  double permeable_start = -1.0;  // x where the layer begins (m); negative: at the toe
-  double permeable_cd = 1.53;     // C_D of eq. (10)
-  double permeable_alpha = 2.0;   // averaging radius for u_bar (units of d0)
+  double depth = 0.25;                // still-water depth at the wavemaker (m)
+  double flat_length = 1.0;           // paddle rest position to slope toe (m)
+  double slope = 0.1;                 // gradient (0.1 is 1/10)
+  double length = 0.0;                // paddle rest position to end wall (m); 0: automatic
+  double runup_height = 0.15;         // slope must rise this far above still water (m)
+  double wall_height = 0.2;           // paddle and end wall tops above still water (m)
+  double paddle_clearance = 0.15;     // empty bed behind the paddle for its back stroke (m)
+  double permeable_thickness = 0.0;   // normal to the slope (m); 0: no layer
+  double permeable_start = -1.0;      // x where the layer begins (m); negative: at the toe
+  double permeable_cd = 1.53;         // C_D of eq. (10)
+  double permeable_alpha = 2.0;       // averaging radius for u_bar (units of d0)
   double permeable_grain_size = 0.0;  // D of eq. (10) (m); 0: d0
-  double damping_length = 0.0;    // absorbing zone before the end wall (m); 0: none
-  double damping_rate = 20.0;     // relaxation rate at the end wall (1/s)
-  double crest_height = 0.0;      // crest above still water (m); 0: no crest, the slope meets the end wall
-  double crest_width = 0.1;       // horizontal crest from the slope's top to the landward edge (m)
+  double damping_length = 0.0;        // absorbing zone before the end wall (m); 0: none
+  double damping_rate = 20.0;         // relaxation rate at the end wall (1/s)
+  double crest_height = 0.0;          // crest above still water (m); 0: no crest, the slope meets the end wall
+  double crest_width = 0.1;           // horizontal crest from the slope's top to the landward edge (m)
 };
 
 // Collective. Reads the -flume_* and -permeable_* keys, checks their ranges (an error names
@@ -83,27 +83,27 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
 // What the run needs to know about the built geometry.
 struct FlumeLayout {
   double d0 = 0.0;
-  double depth = 0.0;      // still-water level y on the lattice (round(depth / d0) rows)
-  double x_paddle = 0.0;   // paddle face at rest
+  double depth = 0.0;     // still-water level y on the lattice (round(depth / d0) rows)
+  double x_paddle = 0.0;  // paddle face at rest
   double x_toe = 0.0;
   double slope = 0.0;
-  double x_end = 0.0;      // end wall face (a lattice line)
-  double wall_top = 0.0;   // top of the paddle (y)
+  double x_end = 0.0;     // end wall face (a lattice line)
+  double wall_top = 0.0;  // top of the paddle (y)
   double end_wall_top = 0.0;
   double x_bed_left = 0.0;  // where the bed rows start behind the paddle
   bool permeable = false;
   double permeable_thickness = 0.0;  // normal to the slope
   double permeable_start = 0.0;
-  double permeable_drop = 0.0;       // vertical thickness: thickness * sqrt(1 + slope^2)
-  double damping_start = 0.0;        // absorbing zone [damping_start, x_end); none if damping_rate = 0
+  double permeable_drop = 0.0;  // vertical thickness: thickness * sqrt(1 + slope^2)
+  double damping_start = 0.0;   // absorbing zone [damping_start, x_end); none if damping_rate = 0
   double damping_rate = 0.0;
   // With -flume_crest_height > 0 the slope rises to crest_y, a horizontal crest runs from
   // x_crest to x_crest_land = x_end (a lattice line) and the domain ends there: no end wall,
   // water that crosses the landward edge has left the flume.
   bool crest = false;
-  double crest_y = 0.0;        // crest surface (a lattice line: still water + whole rows)
-  double x_crest = 0.0;        // seaward edge, where the slope meets the crest
-  double x_crest_land = 0.0;   // landward edge
+  double crest_y = 0.0;                // crest surface (a lattice line: still water + whole rows)
+  double x_crest = 0.0;                // seaward edge, where the slope meets the crest
+  double x_crest_land = 0.0;           // landward edge
   std::int64_t count[kNumKinds] = {};  // global particles by kind
   std::int64_t count_permeable = 0;    // fluid particles starting inside the layer
 
@@ -115,9 +115,7 @@ struct FlumeLayout {
     return xc <= x_toe ? 0.0 : slope * (xc - x_toe);
   }
   // Top of the impermeable rows: bed_y less the layer where there is one.
-  double impermeable_y(double x) const {
-    return bed_y(x) - (permeable && x >= permeable_start ? permeable_drop : 0.0);
-  }
+  double impermeable_y(double x) const { return bed_y(x) - (permeable && x >= permeable_start ? permeable_drop : 0.0); }
   bool in_permeable_layer(double x, double y) const {
     if (!permeable || x < permeable_start || x > x_end) return false;
     const double top = bed_y(x);
@@ -136,8 +134,8 @@ struct FlumeLayout {
 
 // Collective. Fills `p` with this rank's share of the particles (not yet partitioned),
 // `geometry` with the domain box and the summary line, `layout` with the geometry.
-PetscErrorCode build_flume_case(MPI_Comm comm, const FlumeParams &flume, const WallParams &walls,
-                                const MpsParams &mps, Particles &p, CaseGeometry &geometry, FlumeLayout &layout);
+PetscErrorCode build_flume_case(MPI_Comm comm, const FlumeParams &flume, const WallParams &walls, const MpsParams &mps,
+                                Particles &p, CaseGeometry &geometry, FlumeLayout &layout);
 
 // The same, keeping the share of rank `rank` out of `size` regardless of `comm` (which is
 // used for errors only): lets a one-rank test check that the shares of any rank count

@@ -16,7 +16,8 @@ std::uint64_t mix64(std::uint64_t z) {
 }  // namespace
 
 double perturbation_unit(std::uint64_t seed, std::int64_t id, int component) {
-  const std::uint64_t h = mix64(mix64(mix64(seed) ^ static_cast<std::uint64_t>(id)) + static_cast<std::uint64_t>(component));
+  const std::uint64_t h =
+      mix64(mix64(mix64(seed) ^ static_cast<std::uint64_t>(id)) + static_cast<std::uint64_t>(component));
   // The top 53 bits give every double in [0, 1) on a grid of 2^-53.
   const double unit = static_cast<double>(h >> 11) * 0x1.0p-53;
   return 2.0 * unit - 1.0;

@@ -21,10 +21,16 @@ PetscErrorCode read_standing_wave_params(MPI_Comm comm, bool active, const TankP
                                          StandingWaveParams &p) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Standing wave (standing_wave case)", nullptr);
-  PetscCall(PetscOptionsReal("-standing_wave_amplitude", "Amplitude a of the standing wave at the walls [m], > 0, 2 a / wavelength <= 0.142 tanh(k h), a < tank_height - water_depth", nullptr, p.amplitude, &p.amplitude, nullptr));
-  PetscCall(options_int(PetscOptionsObject, "-standing_wave_mode", "Mode of the standing wave: half wavelengths along the tank [-], 1 to 20", nullptr, p.mode, &p.mode, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-standing_wave_amplitude",
+      "Amplitude a of the standing wave at the walls [m], > 0, 2 a / wavelength <= 0.142 tanh(k h), a < tank_height - water_depth",
+      nullptr, p.amplitude, &p.amplitude, nullptr));
+  PetscCall(options_int(PetscOptionsObject, "-standing_wave_mode",
+                        "Mode of the standing wave: half wavelengths along the tank [-], 1 to 20", nullptr, p.mode,
+                        &p.mode, nullptr));
   PetscOptionsEnd();
-  MPSFLUME_CHECK_RANGE(comm, p.mode >= 1 && p.mode <= 20, "-standing_wave_mode", p.mode, "1 <= standing_wave_mode <= 20");
+  MPSFLUME_CHECK_RANGE(comm, p.mode >= 1 && p.mode <= 20, "-standing_wave_mode", p.mode,
+                       "1 <= standing_wave_mode <= 20");
   if (!active) PetscFunctionReturn(0);
   MPSFLUME_CHECK_RANGE(comm, p.amplitude > 0 && std::isfinite(p.amplitude), "-standing_wave_amplitude", p.amplitude,
                        "standing_wave_amplitude > 0");

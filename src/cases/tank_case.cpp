@@ -5,8 +5,8 @@
 
 namespace mpsflume {
 
-PetscErrorCode build_tank_case(MPI_Comm comm, const TankParams &tank, const WallParams &walls,
-                               const MpsParams &mps, bool dam_break, Particles &p, CaseGeometry &geometry) {
+PetscErrorCode build_tank_case(MPI_Comm comm, const TankParams &tank, const WallParams &walls, const MpsParams &mps,
+                               bool dam_break, Particles &p, CaseGeometry &geometry) {
   PetscFunctionBeginUser;
   PetscMPIInt rank, size;
   PetscCallMPI(MPI_Comm_rank(comm, &rank));

@@ -8,7 +8,7 @@
 namespace mpsflume {
 
 // Collective. Fills `p` with this rank's share of the particles (not yet partitioned).
-PetscErrorCode build_tank_case(MPI_Comm comm, const TankParams &tank, const WallParams &walls,
-                               const MpsParams &mps, bool dam_break, Particles &p, CaseGeometry &geometry);
+PetscErrorCode build_tank_case(MPI_Comm comm, const TankParams &tank, const WallParams &walls, const MpsParams &mps,
+                               bool dam_break, Particles &p, CaseGeometry &geometry);
 
 }  // namespace mpsflume

@@ -12,12 +12,12 @@
 
 // Collective on comm when the condition is the same on every rank (it is for option values).
 // A NaN fails every condition written as "value is in the range", so write them that way.
-#define MPSFLUME_CHECK_RANGE(comm, cond, key, value, ...)                                                       \
-  do {                                                                                                         \
-    if (!(cond)) {                                                                                             \
-      char mpsflume_range_[320];                                                                               \
-      std::snprintf(mpsflume_range_, sizeof(mpsflume_range_), __VA_ARGS__);                                    \
+#define MPSFLUME_CHECK_RANGE(comm, cond, key, value, ...)                                                         \
+  do {                                                                                                            \
+    if (!(cond)) {                                                                                                \
+      char mpsflume_range_[320];                                                                                  \
+      std::snprintf(mpsflume_range_, sizeof(mpsflume_range_), __VA_ARGS__);                                       \
       SETERRQ(comm, PETSC_ERR_ARG_OUTOFRANGE, "Option %s = %g is out of range: allowed %s", key, (double)(value), \
-              mpsflume_range_);                                                                                \
-    }                                                                                                          \
+              mpsflume_range_);                                                                                   \
+    }                                                                                                             \
   } while (0)

@@ -35,8 +35,7 @@ const char *short_path(const char *file) {
   return file;
 }
 
-std::string keys_with_value(const std::string &value,
-                            const std::vector<std::pair<std::string, std::string>> &options) {
+std::string keys_with_value(const std::string &value, const std::vector<std::pair<std::string, std::string>> &options) {
   std::string keys;
   for (const auto &[key, v] : options) {
     bool match = v == value;
@@ -99,10 +98,9 @@ std::string yaml_file_problem(const std::string &path) {
     yaml_document_t doc;
     if (!yaml_parser_load(&parser, &doc)) {
       std::ostringstream why;
-      why << "libyaml: line " << parser.problem_mark.line + 1 << ", column " << parser.problem_mark.column + 1
-          << ": " << (parser.problem ? parser.problem : "cannot load it");
-      if (parser.context)
-        why << " " << parser.context << " that starts at line " << parser.context_mark.line + 1;
+      why << "libyaml: line " << parser.problem_mark.line + 1 << ", column " << parser.problem_mark.column + 1 << ": "
+          << (parser.problem ? parser.problem : "cannot load it");
+      if (parser.context) why << " " << parser.context << " that starts at line " << parser.context_mark.line + 1;
       problem = why.str();
       break;
     }

@@ -6,8 +6,8 @@
 
 namespace mpsflume {
 
-PetscErrorCode options_int(PetscOptionItems *PetscOptionsObject, const char key[], const char text[],
-                           const char man[], PetscInt value, PetscInt *out, PetscBool *set) {
+PetscErrorCode options_int(PetscOptionItems *PetscOptionsObject, const char key[], const char text[], const char man[],
+                           PetscInt value, PetscInt *out, PetscBool *set) {
   PetscFunctionBeginUser;
   char given[256];
   PetscBool found = PETSC_FALSE;

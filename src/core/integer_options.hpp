@@ -13,7 +13,7 @@ namespace mpsflume {
 // Collective on the block's communicator. Only a value written as a plain decimal integer
 // (an optional sign, then digits) is checked; other spellings (PETSc's "DEFAULT", ...) and
 // the key's own range are left to PETSc and to the reader.
-PetscErrorCode options_int(PetscOptionItems *PetscOptionsObject, const char key[], const char text[],
-                           const char man[], PetscInt value, PetscInt *out, PetscBool *set);
+PetscErrorCode options_int(PetscOptionItems *PetscOptionsObject, const char key[], const char text[], const char man[],
+                           PetscInt value, PetscInt *out, PetscBool *set);
 
 }  // namespace mpsflume

@@ -16,7 +16,9 @@ std::string number(double v) {
   return buf;
 }
 
-bool has_unit(const OptionKey &key) { return key.unit && key.unit[0] != '\0'; }
+bool has_unit(const OptionKey &key) {
+  return key.unit && key.unit[0] != '\0';
+}
 
 std::string bound_text(const OptionKey &key, const Bound &b, double given_value, bool with_values) {
   if (!b.given) return number(b.value);
@@ -29,8 +31,12 @@ std::string bound_text(const OptionKey &key, const Bound &b, double given_value,
   return text;
 }
 
-const char *below(const Bound &b) { return b.kind == Bound::Kind::kOpen ? " < " : " <= "; }
-const char *above(const Bound &b) { return b.kind == Bound::Kind::kOpen ? " > " : " >= "; }
+const char *below(const Bound &b) {
+  return b.kind == Bound::Kind::kOpen ? " < " : " <= ";
+}
+const char *above(const Bound &b) {
+  return b.kind == Bound::Kind::kOpen ? " > " : " >= ";
+}
 
 // Each comparison says "the value is inside", so a NaN bound fails it too.
 bool within(const Bound &b, double bound_value, double value, bool is_lower) {

@@ -29,10 +29,18 @@ struct Bound {
 };
 
 inline constexpr Bound kNoBound{};
-constexpr Bound exclusive(double value) { return {Bound::Kind::kOpen, value, nullptr}; }
-constexpr Bound inclusive(double value) { return {Bound::Kind::kClosed, value, nullptr}; }
-constexpr Bound exclusive_of(const char *given) { return {Bound::Kind::kOpen, 0, given}; }
-constexpr Bound inclusive_of(const char *given) { return {Bound::Kind::kClosed, 0, given}; }
+constexpr Bound exclusive(double value) {
+  return {Bound::Kind::kOpen, value, nullptr};
+}
+constexpr Bound inclusive(double value) {
+  return {Bound::Kind::kClosed, value, nullptr};
+}
+constexpr Bound exclusive_of(const char *given) {
+  return {Bound::Kind::kOpen, 0, given};
+}
+constexpr Bound inclusive_of(const char *given) {
+  return {Bound::Kind::kClosed, 0, given};
+}
 
 // `unit` is what the help shows in brackets ("m", "d0", "-" for a pure number); nullptr: no
 // brackets. Whatever the bounds, the value must be finite: NaN and infinities are out of
@@ -79,8 +87,7 @@ namespace option_table_detail {
 template <class P>
 PetscErrorCode read_row(PetscOptionItems *PetscOptionsObject, const OptionRow<P> &row, P &p) {
   PetscFunctionBeginUser;
-  PetscCall(std::visit([&](auto member) { return read_option(PetscOptionsObject, row.key, &(p.*member)); },
-                       row.field));
+  PetscCall(std::visit([&](auto member) { return read_option(PetscOptionsObject, row.key, &(p.*member)); }, row.field));
   PetscFunctionReturn(0);
 }
 

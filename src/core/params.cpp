@@ -64,12 +64,13 @@ const OptionRow<MpsParams> kMpsKeys[] = {
       "instead of its inverse",
       "-", inclusive(0), exclusive(1)},
      &MpsParams::gc_min_eigen_ratio},
-    {{"-collision_distance", "Collision model: particles closer than this are pushed apart (0: off)", "d0", inclusive(0),
-      inclusive(1)},
+    {{"-collision_distance", "Collision model: particles closer than this are pushed apart (0: off)", "d0",
+      inclusive(0), inclusive(1)},
      &MpsParams::collision_distance},
     {{"-collision_restitution", "Collision model restitution coefficient", "-", inclusive(0), inclusive(1)},
      &MpsParams::collision_restitution},
-    {{"-ds_distance", "Dynamic stabilisation: pairs closer than d_DS are pushed apart", "d0", exclusive(0), inclusive(1)},
+    {{"-ds_distance", "Dynamic stabilisation: pairs closer than d_DS are pushed apart", "d0", exclusive(0),
+      inclusive(1)},
      &MpsParams::ds_distance},
     {{"-ds_coefficient",
       "Dynamic stabilisation: share of the shortfall d_DS - r that a pair's correction restores over one step", "-",
@@ -112,7 +113,10 @@ const OptionRow<MpsParams> kMpsKeys[] = {
     // different start, not round-off.
     {{"-perturb_positions", "Largest random offset of each fluid particle's start x and y (0: the lattice)", "m",
       inclusive(0), inclusive_of("0.25 d0")},
-     &MpsParams::perturb_positions, [](const MpsParams &p) { return BoundValues{NAN, 0.25 * p.d0}; }},
+     &MpsParams::perturb_positions,
+     [](const MpsParams &p) {
+       return BoundValues{NAN, 0.25 * p.d0};
+     }},
     {{"-perturb_seed", "Seed of the start offsets; the same seed gives the same offsets on any number of ranks", "-",
       inclusive(0), kNoBound},
      &MpsParams::perturb_seed},
@@ -143,26 +147,48 @@ PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p) {
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::density, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::viscosity, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::gravity, p));
-  PetscCall(PetscOptionsEList("-pressure_gradient", "Gradient form: min (p_i replaced by the local minimum, repulsive), plain, symmetric (p_i + p_j, momentum-conserving), cmps (Khayyer & Gotoh 2008: p_i + p_j less both local minima, momentum-conserving and repulsive) or gc (Khayyer & Gotoh 2011: plain with the corrective matrix, exact for linear fields)", nullptr, grad_forms, 5, grad_forms[grad], &grad, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-pressure_gradient",
+      "Gradient form: min (p_i replaced by the local minimum, repulsive), plain, symmetric (p_i + p_j, momentum-conserving), cmps (Khayyer & Gotoh 2008: p_i + p_j less both local minima, momentum-conserving and repulsive) or gc (Khayyer & Gotoh 2011: plain with the corrective matrix, exact for linear fields)",
+      nullptr, grad_forms, 5, grad_forms[grad], &grad, nullptr));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::gc_min_eigen_ratio, p));
-  PetscCall(PetscOptionsBool("-pressure_clip_negative", "Set negative pressures from the solve to zero", nullptr, clip, &clip, nullptr));
+  PetscCall(PetscOptionsBool("-pressure_clip_negative", "Set negative pressures from the solve to zero", nullptr, clip,
+                             &clip, nullptr));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::collision_distance, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::collision_restitution, p));
-  PetscCall(PetscOptionsEList("-stabilization", "Pairwise stabilisation after the explicit stage: collision (the collision model, -collision_*), ds (dynamic stabilisation, Tsuruta, Khayyer & Gotoh 2013, -ds_*) or none", nullptr, stabilizations, 3, stabilizations[stabilization], &stabilization, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-stabilization",
+      "Pairwise stabilisation after the explicit stage: collision (the collision model, -collision_*), ds (dynamic stabilisation, Tsuruta, Khayyer & Gotoh 2013, -ds_*) or none",
+      nullptr, stabilizations, 3, stabilizations[stabilization], &stabilization, nullptr));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::ds_distance, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::ds_coefficient, p));
-  PetscCall(PetscOptionsEList("-ds_reference", "Dynamic stabilisation: what d_DS is a share of: fixed (d0) or local (each pair's local spacing, the smaller of its two particles' second-nearest neighbour distances, capped at d0; a uniformly strained lattice is left alone)", nullptr, ds_references, 2, ds_references[ds_reference], &ds_reference, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-ds_reference",
+      "Dynamic stabilisation: what d_DS is a share of: fixed (d0) or local (each pair's local spacing, the smaller of its two particles' second-nearest neighbour distances, capped at d0; a uniformly strained lattice is left alone)",
+      nullptr, ds_references, 2, ds_references[ds_reference], &ds_reference, nullptr));
   const char *shiftings[] = {"none", "fickian", "optimized"};
-  PetscCall(PetscOptionsEList("-particle_shifting", "Particle shifting after the corrector: none, fickian (Lind et al. 2012: down the concentration gradient, tangential at the free surface) or optimized (Khayyer et al. 2017: tangential also just below the surface)", nullptr, shiftings, 3, shiftings[p.particle_shifting], &p.particle_shifting, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-particle_shifting",
+      "Particle shifting after the corrector: none, fickian (Lind et al. 2012: down the concentration gradient, tangential at the free surface) or optimized (Khayyer et al. 2017: tangential also just below the surface)",
+      nullptr, shiftings, 3, shiftings[p.particle_shifting], &p.particle_shifting, nullptr));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::particle_shifting_coefficient, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::particle_shifting_max, p));
-  PetscCall(PetscOptionsEList("-free_surface", "Free-surface detection: number_density (n* < beta n0) or auxiliary (n* < beta n0 with an asymmetric neighbourhood, or n* < free_surface_beta_min n0)", nullptr, surface_rules, 2, surface_rules[surface_rule], &surface_rule, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-free_surface",
+      "Free-surface detection: number_density (n* < beta n0) or auxiliary (n* < beta n0 with an asymmetric neighbourhood, or n* < free_surface_beta_min n0)",
+      nullptr, surface_rules, 2, surface_rules[surface_rule], &surface_rule, nullptr));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::free_surface_asymmetry, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::free_surface_beta_min, p));
-  PetscCall(PetscOptionsEList("-ppe_source", "Poisson source term: standard (the paper's eq. 11), mixed (divergence + relaxed density), hs (Khayyer & Gotoh 2009: rate of the number density) or hs_ecs (hs + Khayyer & Gotoh 2011's error-compensating terms)", nullptr, sources, 4, sources[source], &source, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-ppe_source",
+      "Poisson source term: standard (the paper's eq. 11), mixed (divergence + relaxed density), hs (Khayyer & Gotoh 2009: rate of the number density) or hs_ecs (hs + Khayyer & Gotoh 2011's error-compensating terms)",
+      nullptr, sources, 4, sources[source], &source, nullptr));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::ppe_relaxation, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::ppe_compressibility, p));
-  PetscCall(PetscOptionsEList("-laplacian", "Laplacian of the Poisson matrix and the viscous term: standard (the paper's eq. 6) or hl (Khayyer & Gotoh 2010, pair weight re/r^3)", nullptr, laplacians, 2, laplacians[laplacian], &laplacian, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-laplacian",
+      "Laplacian of the Poisson matrix and the viscous term: standard (the paper's eq. 6) or hl (Khayyer & Gotoh 2010, pair weight re/r^3)",
+      nullptr, laplacians, 2, laplacians[laplacian], &laplacian, nullptr));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::neighbor_skin, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::sort_interval, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::max_particles, p));
@@ -200,7 +226,10 @@ const OptionRow<TimeParams> kTimeKeys[] = {
      &TimeParams::dt_max_courant},
     // dt_max >= dt_min is checked on dt_min, the key a user lowers to let a run go on.
     {{"-dt_min", "Smallest time step before the run stops as collapsed", "s", exclusive(0), inclusive_of("dt_max")},
-     &TimeParams::dt_min, [](const TimeParams &p) { return BoundValues{NAN, p.dt_max}; }},
+     &TimeParams::dt_min,
+     [](const TimeParams &p) {
+       return BoundValues{NAN, p.dt_max};
+     }},
     {{"-max_steps", "Stop after this many steps (-1: until end_time)", "steps", inclusive(-1), kNoBound},
      &TimeParams::max_steps},
 };
@@ -232,9 +261,11 @@ PetscErrorCode read_output_params(MPI_Comm comm, const std::string &case_name, O
   PetscCall(PetscStrncpy(dir, fallback.c_str(), sizeof(dir)));
   PetscBool overwrite = p.overwrite ? PETSC_TRUE : PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Output", nullptr);
-  PetscCall(PetscOptionsString("-output_dir", "Directory for this run's output (default output/<case name>)", nullptr, dir, dir, sizeof(dir), nullptr));
+  PetscCall(PetscOptionsString("-output_dir", "Directory for this run's output (default output/<case name>)", nullptr,
+                               dir, dir, sizeof(dir), nullptr));
   PetscCall(read_option(PetscOptionsObject, kOutputKeys, &OutputParams::output_interval, p));
-  PetscCall(PetscOptionsBool("-output_overwrite", "Allow replacing the output of an earlier run in output_dir", nullptr, overwrite, &overwrite, nullptr));
+  PetscCall(PetscOptionsBool("-output_overwrite", "Allow replacing the output of an earlier run in output_dir", nullptr,
+                             overwrite, &overwrite, nullptr));
   PetscCall(read_option(PetscOptionsObject, kOutputKeys, &OutputParams::log_interval, p));
   PetscOptionsEnd();
   p.output_dir = dir;
@@ -249,11 +280,20 @@ const OptionRow<TankParams> kTankKeys[] = {
     {{"-tank_width", "Inner tank width", "m", exclusive(0), kNoBound}, &TankParams::tank_width},
     {{"-tank_height", "Tank wall height", "m", exclusive(0), kNoBound}, &TankParams::tank_height},
     {{"-water_depth", "Still-water depth of the tank case", "m", exclusive(0), inclusive_of("tank_height")},
-     &TankParams::water_depth, [](const TankParams &p) { return BoundValues{NAN, p.tank_height}; }},
+     &TankParams::water_depth,
+     [](const TankParams &p) {
+       return BoundValues{NAN, p.tank_height};
+     }},
     {{"-column_width", "Dam-break water column width", "m", exclusive(0), inclusive_of("tank_width")},
-     &TankParams::column_width, [](const TankParams &p) { return BoundValues{NAN, p.tank_width}; }},
+     &TankParams::column_width,
+     [](const TankParams &p) {
+       return BoundValues{NAN, p.tank_width};
+     }},
     {{"-column_height", "Dam-break water column height", "m", exclusive(0), inclusive_of("tank_height")},
-     &TankParams::column_height, [](const TankParams &p) { return BoundValues{NAN, p.tank_height}; }},
+     &TankParams::column_height,
+     [](const TankParams &p) {
+       return BoundValues{NAN, p.tank_height};
+     }},
 };
 }  // namespace
 
@@ -317,9 +357,12 @@ PetscErrorCode read_decomposition_params(MPI_Comm comm, DecompositionParams &p) 
   PetscOptionsEnd();
   PetscCheck(!weights_set || n_weights == 3, comm, PETSC_ERR_ARG_SIZ,
              "Option -balance_weights takes 3 values (fluid,wall,dummy), %d given", static_cast<int>(n_weights));
-  MPSFLUME_CHECK_RANGE(comm, weights[0] >= 1 && weights[0] <= 1000, "-balance_weights (fluid)", weights[0], "1 <= fluid <= 1000");
-  MPSFLUME_CHECK_RANGE(comm, weights[1] >= 0 && weights[1] <= 1000, "-balance_weights (wall)", weights[1], "0 <= wall <= 1000");
-  MPSFLUME_CHECK_RANGE(comm, weights[2] >= 0 && weights[2] <= 1000, "-balance_weights (dummy)", weights[2], "0 <= dummy <= 1000");
+  MPSFLUME_CHECK_RANGE(comm, weights[0] >= 1 && weights[0] <= 1000, "-balance_weights (fluid)", weights[0],
+                       "1 <= fluid <= 1000");
+  MPSFLUME_CHECK_RANGE(comm, weights[1] >= 0 && weights[1] <= 1000, "-balance_weights (wall)", weights[1],
+                       "0 <= wall <= 1000");
+  MPSFLUME_CHECK_RANGE(comm, weights[2] >= 0 && weights[2] <= 1000, "-balance_weights (dummy)", weights[2],
+                       "0 <= dummy <= 1000");
   p.weight_fluid = weights[0];
   p.weight_wall = weights[1];
   p.weight_dummy = weights[2];
@@ -342,15 +385,18 @@ PetscErrorCode read_checkpoint_params(MPI_Comm comm, CheckpointParams &p) {
   PetscBool restart_set = PETSC_FALSE;
   PetscOptionsBegin(comm, nullptr, "Checkpoint and restart", nullptr);
   PetscCall(read_options(PetscOptionsObject, kCheckpointKeys, p));
-  PetscCall(PetscOptionsString("-restart", "Continue the run from this checkpoint file (checkpoint_NNNNNN.h5)", nullptr, path, path, sizeof(path), &restart_set));
+  PetscCall(PetscOptionsString("-restart", "Continue the run from this checkpoint file (checkpoint_NNNNNN.h5)", nullptr,
+                               path, path, sizeof(path), &restart_set));
   PetscOptionsEnd();
   p.restart = restart_set ? path : "";
   PetscCall(check_options(comm, kCheckpointKeys, p));
-  PetscCheck(!restart_set || path[0] != '\0', comm, PETSC_ERR_ARG_WRONG, "Option -restart needs a checkpoint file name");
+  PetscCheck(!restart_set || path[0] != '\0', comm, PETSC_ERR_ARG_WRONG,
+             "Option -restart needs a checkpoint file name");
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode check_particle_budget(MPI_Comm comm, const MpsParams &mps, double width, double height, const char *what) {
+PetscErrorCode check_particle_budget(MPI_Comm comm, const MpsParams &mps, double width, double height,
+                                     const char *what) {
   PetscFunctionBeginUser;
   // In double: the count of a mistyped case may exceed every integer type.
   const double nodes = (width / mps.d0 + 1) * (height / mps.d0 + 1);

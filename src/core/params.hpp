@@ -28,13 +28,13 @@ enum class PpeSource { kStandard, kMixed, kHs, kHsEcs };
 enum class LaplacianForm { kStandard, kHigherOrder };
 
 struct MpsParams {
-  double d0 = 0.005;            // initial particle spacing (m)
-  double re_density = 2.1;      // radius for number density and gradient (units of d0)
-  double re_laplacian = 4.1;    // radius for the Laplacian (units of d0)
-  double beta = 0.97;           // free surface when n* < beta n0
-  double density = 1000.0;      // rho (kg/m^3)
-  double viscosity = 1.0e-6;    // nu (m^2/s)
-  double gravity = 9.81;        // |g| (m/s^2), acting in -y
+  double d0 = 0.005;          // initial particle spacing (m)
+  double re_density = 2.1;    // radius for number density and gradient (units of d0)
+  double re_laplacian = 4.1;  // radius for the Laplacian (units of d0)
+  double beta = 0.97;         // free surface when n* < beta n0
+  double density = 1000.0;    // rho (kg/m^3)
+  double viscosity = 1.0e-6;  // nu (m^2/s)
+  double gravity = 9.81;      // |g| (m/s^2), acting in -y
   GradientForm gradient = GradientForm::kLocalMinimum;
   bool clip_negative_pressure = true;
   double collision_distance = 0.5;  // units of d0; 0 disables the collision model
@@ -54,37 +54,37 @@ struct MpsParams {
   double free_surface_beta_min = 0.8;   // surface regardless of asymmetry where n* < beta_min n0
   PpeSource ppe_source = PpeSource::kStandard;
   LaplacianForm laplacian = LaplacianForm::kStandard;
-  double ppe_relaxation = 0.5;      // gamma: standard and mixed sources' density term multiplied by it (not in the paper)
+  double ppe_relaxation = 0.5;  // gamma: standard and mixed sources' density term multiplied by it (not in the paper)
   double ppe_compressibility = 0.45e-9;  // kappa (1/Pa): rho kappa / dt^2 added to each diagonal
-  double neighbor_skin = 0.5;   // extra search radius (units of d0) covering one step's motion
-  PetscInt sort_interval = 100; // steps between reorderings of the particles by cell; 0: never
-  PetscInt max_particles = 100000000;  // guard against a geometry far too large for d0
-  double perturb_positions = 0.0;  // largest nudge of each fluid start coordinate (m); 0: the lattice
-  PetscInt perturb_seed = 0;       // which nudges (any rank count gives the same ones)
+  double neighbor_skin = 0.5;            // extra search radius (units of d0) covering one step's motion
+  PetscInt sort_interval = 100;          // steps between reorderings of the particles by cell; 0: never
+  PetscInt max_particles = 100000000;    // guard against a geometry far too large for d0
+  double perturb_positions = 0.0;        // largest nudge of each fluid start coordinate (m); 0: the lattice
+  PetscInt perturb_seed = 0;             // which nudges (any rank count gives the same ones)
 };
 
 struct TimeParams {
   double end_time = 1.0;  // s
   double courant = 0.2;
-  double dt_max = 1.0e-3;  // s: an absolute ceiling
+  double dt_max = 1.0e-3;       // s: an absolute ceiling
   double dt_max_courant = 0.6;  // dt <= dt_max_courant d0 / reference speed of the case
-  double dt_min = 1.0e-8;  // s
-  PetscInt max_steps = -1;  // -1: no limit
+  double dt_min = 1.0e-8;       // s
+  PetscInt max_steps = -1;      // -1: no limit
 };
 
 struct OutputParams {
-  std::string output_dir;          // default output/<case name>
-  double output_interval = 0.05;   // s of simulated time; 0 disables particle output
+  std::string output_dir;         // default output/<case name>
+  double output_interval = 0.05;  // s of simulated time; 0 disables particle output
   bool overwrite = false;
-  PetscInt log_interval = 50;      // steps between progress lines
+  PetscInt log_interval = 50;  // steps between progress lines
 };
 
 struct TankParams {
-  double tank_width = 0.5;    // inner width (m)
-  double tank_height = 0.6;   // wall height (m)
-  double water_depth = 0.5;   // tank case: still-water depth (m)
-  double column_width = 0.1;  // dam_break: water column width (m)
-  double column_height = 0.2; // dam_break: water column height (m)
+  double tank_width = 0.5;     // inner width (m)
+  double tank_height = 0.6;    // wall height (m)
+  double water_depth = 0.5;    // tank case: still-water depth (m)
+  double column_width = 0.1;   // dam_break: water column width (m)
+  double column_height = 0.2;  // dam_break: water column height (m)
 };
 
 struct WallParams {
@@ -92,9 +92,9 @@ struct WallParams {
 };
 
 struct DecompositionParams {
-  PetscInt block_cells = 1;          // block side in neighbour-cell widths
-  PetscInt balance_interval = 20;    // steps between imbalance checks
-  double balance_threshold = 1.15;   // repartition when max/mean work exceeds this
+  PetscInt block_cells = 1;         // block side in neighbour-cell widths
+  PetscInt balance_interval = 20;   // steps between imbalance checks
+  double balance_threshold = 1.15;  // repartition when max/mean work exceeds this
   // Work of one owned particle by kind, in the units of a dummy particle (see
   // docs/parallel.md, "Work weights"): fluid, wall (and wavemaker wall), dummy.
   PetscInt weight_fluid = 10, weight_wall = 4, weight_dummy = 1;
@@ -122,6 +122,7 @@ PetscErrorCode read_checkpoint_params(MPI_Comm comm, CheckpointParams &p);
 // Collective. Raises an error when a lattice of spacing d0 over width x height (m) would hold
 // more than -max_particles nodes, before any loop over it or any integer conversion of its
 // size: a mistyped d0 or length must end in a message, not in hours of set-up or an overflow.
-PetscErrorCode check_particle_budget(MPI_Comm comm, const MpsParams &mps, double width, double height, const char *what);
+PetscErrorCode check_particle_budget(MPI_Comm comm, const MpsParams &mps, double width, double height,
+                                     const char *what);
 
 }  // namespace mpsflume

@@ -13,16 +13,22 @@ namespace mpsflume {
 // Values are the `kind` dataset of the output contract (GUIDE section 5).
 enum Kind : std::int32_t {
   kFluid = 0,
-  kWall = 1,           // fixed wall row in contact with fluid: a Poisson unknown
-  kDummy = 2,          // fixed rows behind the wall: number density only
-  kWavemakerWall = 3,  // moving piston, Poisson unknown
-  kWavemakerDummy = 4, // moving piston, number density only
+  kWall = 1,            // fixed wall row in contact with fluid: a Poisson unknown
+  kDummy = 2,           // fixed rows behind the wall: number density only
+  kWavemakerWall = 3,   // moving piston, Poisson unknown
+  kWavemakerDummy = 4,  // moving piston, number density only
 };
 
-inline bool is_fluid(std::int32_t k) { return k == kFluid; }
+inline bool is_fluid(std::int32_t k) {
+  return k == kFluid;
+}
 // Particles that carry a pressure (rows of the Poisson matrix).
-inline bool has_pressure(std::int32_t k) { return k == kFluid || k == kWall || k == kWavemakerWall; }
-inline bool is_moving_wall(std::int32_t k) { return k == kWavemakerWall || k == kWavemakerDummy; }
+inline bool has_pressure(std::int32_t k) {
+  return k == kFluid || k == kWall || k == kWavemakerWall;
+}
+inline bool is_moving_wall(std::int32_t k) {
+  return k == kWavemakerWall || k == kWavemakerDummy;
+}
 constexpr int kNumKinds = 5;
 
 // Reusable buffers for Particles::permute_owned, one per element type.
@@ -36,17 +42,17 @@ struct PermuteScratch {
 
 struct Particles {
   // State carried from step to step (migrated with the particle, written to checkpoints).
-  std::vector<double> x, y;          // position (m)
-  std::vector<double> u, v;          // velocity (m/s)
-  std::vector<double> p;             // pressure (Pa)
-  std::vector<std::int32_t> kind;    // Kind
-  std::vector<std::int64_t> id;      // stable global id
+  std::vector<double> x, y;        // position (m)
+  std::vector<double> u, v;        // velocity (m/s)
+  std::vector<double> p;           // pressure (Pa)
+  std::vector<std::int32_t> kind;  // Kind
+  std::vector<std::int64_t> id;    // stable global id
 
   // Per-step quantities (recomputed each step; ghosts receive them where needed).
-  std::vector<double> n;             // number density at re_density
+  std::vector<double> n;  // number density at re_density
   std::vector<std::uint8_t> free_surface;
   std::vector<std::uint8_t> permeable;
-  std::vector<PetscInt> row;         // global Poisson row, -1 where no unknown
+  std::vector<PetscInt> row;  // global Poisson row, -1 where no unknown
 
   std::size_t n_owned = 0;
   std::size_t n_ghost = 0;

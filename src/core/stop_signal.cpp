@@ -10,7 +10,9 @@ namespace {
 // on_stop_signal(), read by the time loop through stop_requested_anywhere().
 volatile std::sig_atomic_t g_stop_signal = 0;
 
-extern "C" void on_stop_signal(int signal_number) { g_stop_signal = signal_number; }
+extern "C" void on_stop_signal(int signal_number) {
+  g_stop_signal = signal_number;
+}
 
 }  // namespace
 
@@ -21,8 +23,8 @@ PetscErrorCode install_stop_signal_handlers() {
   sigemptyset(&action.sa_mask);
   // Restart interrupted system calls: a signal during a write must not turn into an I/O error.
   action.sa_flags = SA_RESTART;
-  PetscCheck(sigaction(SIGTERM, &action, nullptr) == 0 && sigaction(SIGUSR1, &action, nullptr) == 0,
-             PETSC_COMM_SELF, PETSC_ERR_SYS, "cannot install the SIGTERM/SIGUSR1 handlers");
+  PetscCheck(sigaction(SIGTERM, &action, nullptr) == 0 && sigaction(SIGUSR1, &action, nullptr) == 0, PETSC_COMM_SELF,
+             PETSC_ERR_SYS, "cannot install the SIGTERM/SIGUSR1 handlers");
   PetscFunctionReturn(0);
 }
 
@@ -34,6 +36,8 @@ PetscErrorCode stop_requested_anywhere(MPI_Comm comm, bool *stop) {
   PetscFunctionReturn(0);
 }
 
-int stop_signal_received() { return static_cast<int>(g_stop_signal); }
+int stop_signal_received() {
+  return static_cast<int>(g_stop_signal);
+}
 
 }  // namespace mpsflume

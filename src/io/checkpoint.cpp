@@ -26,8 +26,8 @@ template <typename Map>
 PetscErrorCode lookup(const Map &m, const char *name, const std::string &path, typename Map::mapped_type *value) {
   PetscFunctionBeginUser;
   const auto it = m.find(name);
-  PetscCheck(it != m.end(), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s has no /state/%s",
-             path.c_str(), name);
+  PetscCheck(it != m.end(), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s has no /state/%s", path.c_str(),
+             name);
   *value = it->second;
   PetscFunctionReturn(0);
 }
@@ -241,8 +241,9 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   std::string files;
   PetscCall(lookup(h.strings, "output_files", path, &files));
   s.block_owner.assign(owner.begin(), owner.end());
-  PetscCheck(rb_moved.size() == rb_step.size() && rb_before.size() == rb_step.size() && rb_after.size() == rb_step.size(),
-             PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: the rebalance arrays differ in length", path.c_str());
+  PetscCheck(
+      rb_moved.size() == rb_step.size() && rb_before.size() == rb_step.size() && rb_after.size() == rb_step.size(),
+      PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: the rebalance arrays differ in length", path.c_str());
   s.decomposition.history.clear();
   for (std::size_t k = 0; k < rb_step.size(); ++k)
     s.decomposition.history.push_back({static_cast<PetscInt>(rb_step[k]), rb_before[k], rb_after[k], rb_moved[k]});
@@ -369,8 +370,7 @@ PetscErrorCode CheckpointSchedule::due(MPI_Comm comm, double t, bool *due) {
 }
 
 void CheckpointSchedule::written(double t) {
-  if (params_.interval > 0)
-    next_time_ = advance_schedule(next_time_, params_.interval, t * (1.0 + 1e-12));
+  if (params_.interval > 0) next_time_ = advance_schedule(next_time_, params_.interval, t * (1.0 + 1e-12));
   last_wall_ = MPI_Wtime();
 }
 

@@ -43,7 +43,8 @@ struct RunState {
   double wavemaker_position = 0.0;
   // -paddle_absorption linear: the absorber's whole state (waves/paddle_absorption.hpp);
   // zeros in checkpoints written without it.
-  double paddle_error_filtered = 0.0, paddle_error_mean = 0.0, paddle_correction = 0.0, paddle_correction_velocity = 0.0;
+  double paddle_error_filtered = 0.0, paddle_error_mean = 0.0, paddle_correction = 0.0,
+         paddle_correction_velocity = 0.0;
   double paddle_eta_measured = 0.0, paddle_eta_target = 0.0;
   std::vector<int> block_owner;
   MigrationStats decomposition;
@@ -55,8 +56,8 @@ struct RunState {
   std::int64_t gauges_top_bytes = -1, gauges_column_bytes = -1;
   std::int64_t pressure_probes_bytes = -1;  // absent from checkpoints written before probes existed
   std::int64_t paddle_bytes = -1;           // paddle.csv; absent before paddle absorption existed
-  BreakerEvents breaker;               // the breaker detector's record so far
-  std::int64_t wall_reflections = 0;   // summed over ranks
+  BreakerEvents breaker;                    // the breaker detector's record so far
+  std::int64_t wall_reflections = 0;        // summed over ranks
   // -escaped_particles remove: the particles taken out so far and the first few (absent from
   // checkpoints written before removal existed: none), and a crest's overtopping record.
   EscapeRecord escaped;

@@ -35,7 +35,8 @@ PetscErrorCode CsvTable::open(const std::string &path, std::vector<CsvColumn> co
                "to continue without its earlier rows",
                path.c_str(), static_cast<long long>(continue_at));
     fs::resize_file(file, static_cast<std::uintmax_t>(continue_at), ec);
-    PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot truncate %s: %s", path.c_str(), ec.message().c_str());
+    PetscCheck(!ec, PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "Cannot truncate %s: %s", path.c_str(),
+               ec.message().c_str());
     file_ = std::fopen(path.c_str(), "a");
     PetscCheck(file_, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "Cannot open %s for appending", path.c_str());
     PetscFunctionReturn(0);

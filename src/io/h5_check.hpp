@@ -11,11 +11,11 @@
 // and HDF5's own error stack, printed by default, names the file and the OS error.
 // Use it on assignments too:
 //   H5Call(space.id = H5Screate(H5S_SCALAR));
-#define H5Call(...)                                                                      \
-  do {                                                                                   \
-    if ((__VA_ARGS__) < 0)                                                               \
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed on rank %d: %s",         \
-              static_cast<int>(PetscGlobalRank), #__VA_ARGS__);                          \
+#define H5Call(...)                                                                                                 \
+  do {                                                                                                              \
+    if ((__VA_ARGS__) < 0)                                                                                          \
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed on rank %d: %s", static_cast<int>(PetscGlobalRank), \
+              #__VA_ARGS__);                                                                                        \
   } while (0)
 
 namespace mpsflume {

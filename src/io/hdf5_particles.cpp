@@ -18,10 +18,14 @@ namespace {
 
 hid_t memory_type(FieldType t) {
   switch (t) {
-    case FieldType::kFloat64: return H5T_NATIVE_DOUBLE;
-    case FieldType::kInt32: return H5T_NATIVE_INT32;
-    case FieldType::kInt64: return H5T_NATIVE_INT64;
-    case FieldType::kUInt8: return H5T_NATIVE_UINT8;
+    case FieldType::kFloat64:
+      return H5T_NATIVE_DOUBLE;
+    case FieldType::kInt32:
+      return H5T_NATIVE_INT32;
+    case FieldType::kInt64:
+      return H5T_NATIVE_INT64;
+    case FieldType::kUInt8:
+      return H5T_NATIVE_UINT8;
   }
   return H5I_INVALID_HID;
 }
@@ -30,10 +34,14 @@ hid_t memory_type(FieldType t) {
 // the file.
 hid_t file_type(FieldType t) {
   switch (t) {
-    case FieldType::kFloat64: return H5T_IEEE_F64LE;
-    case FieldType::kInt32: return H5T_STD_I32LE;
-    case FieldType::kInt64: return H5T_STD_I64LE;
-    case FieldType::kUInt8: return H5T_STD_U8LE;
+    case FieldType::kFloat64:
+      return H5T_IEEE_F64LE;
+    case FieldType::kInt32:
+      return H5T_STD_I32LE;
+    case FieldType::kInt64:
+      return H5T_STD_I64LE;
+    case FieldType::kUInt8:
+      return H5T_STD_U8LE;
   }
   return H5I_INVALID_HID;
 }
@@ -53,8 +61,7 @@ PetscErrorCode create_collective_dxpl(H5Handle &dxpl) {
 }
 
 // Attributes are metadata: every rank must make the same call with the same value.
-PetscErrorCode write_scalar_attribute(hid_t loc, const char *name, hid_t disk_type, hid_t mem_type,
-                                      const void *value) {
+PetscErrorCode write_scalar_attribute(hid_t loc, const char *name, hid_t disk_type, hid_t mem_type, const void *value) {
   PetscFunctionBeginUser;
   H5Handle space(H5Sclose);
   H5Call(space.id = H5Screate(H5S_SCALAR));
@@ -98,8 +105,7 @@ PetscErrorCode read_string_attribute(hid_t loc, const char *name, std::string &v
   H5Call(type.id = H5Aget_type(attr.id));
   H5T_class_t cls = H5T_NO_CLASS;
   H5Call(cls = H5Tget_class(type.id));
-  PetscCheck(cls == H5T_STRING, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-             "attribute %s is not a string", name);
+  PetscCheck(cls == H5T_STRING, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "attribute %s is not a string", name);
   htri_t variable = 0;
   H5Call(variable = H5Tis_variable_str(type.id));
   if (variable > 0) {
@@ -110,9 +116,8 @@ PetscErrorCode read_string_attribute(hid_t loc, const char *name, std::string &v
     H5Call(H5free_memory(text));
   } else {
     const std::size_t size = H5Tget_size(type.id);  // 0 is its error value
-    PetscCheck(size > 0, PETSC_COMM_SELF, PETSC_ERR_LIB,
-               "HDF5 call failed on rank %d: H5Tget_size(%s)", static_cast<int>(PetscGlobalRank),
-               name);
+    PetscCheck(size > 0, PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed on rank %d: H5Tget_size(%s)",
+               static_cast<int>(PetscGlobalRank), name);
     std::vector<char> text(size + 1, '\0');
     H5Call(H5Aread(attr.id, type.id, text.data()));
     value.assign(text.data(), strnlen(text.data(), size));
@@ -124,8 +129,8 @@ PetscErrorCode read_string_attribute(hid_t loc, const char *name, std::string &v
 
 // Selects this rank's rows [first, first + rows) of an N x components dataset, or nothing.
 // Empty ranks still take part in the collective transfer, with an empty selection.
-PetscErrorCode select_rows(hid_t file_space, hid_t mem_space, const hsize_t *start,
-                           const hsize_t *count, hsize_t rows) {
+PetscErrorCode select_rows(hid_t file_space, hid_t mem_space, const hsize_t *start, const hsize_t *count,
+                           hsize_t rows) {
   PetscFunctionBeginUser;
   if (rows > 0) {
     H5Call(H5Sselect_hyperslab(file_space, H5S_SELECT_SET, start, nullptr, count, nullptr));
@@ -141,8 +146,7 @@ PetscErrorCode select_rows(hid_t file_space, hid_t mem_space, const hsize_t *sta
 // H5Dwrite would leave them waiting inside MPI-IO for ever. So before every collective transfer,
 // and after it, the ranks combine their status: if any rank failed, all return the same error
 // here, and their open handles then close in the same order on every rank.
-PetscErrorCode agree_on_status(MPI_Comm comm, PetscErrorCode local, const std::string &file_name,
-                               const char *dataset) {
+PetscErrorCode agree_on_status(MPI_Comm comm, PetscErrorCode local, const std::string &file_name, const char *dataset) {
   PetscFunctionBeginUser;
   int failed = -1;
   PetscCall(first_failed_rank(comm, local, &failed));
@@ -174,10 +178,9 @@ PetscErrorCode write_status(herr_t written, int rank, const char *dataset) {
 }
 
 // Not collective: everything of one dataset that each rank does on its own before the transfer.
-PetscErrorCode prepare_field(hid_t group, const OutputField &f, const Particles &p, int rank,
-                             std::int64_t first, std::int64_t n_global, bool inject_failure,
-                             H5Handle &file_space, H5Handle &dset, H5Handle &mem_space,
-                             std::vector<unsigned char> &buffer) {
+PetscErrorCode prepare_field(hid_t group, const OutputField &f, const Particles &p, int rank, std::int64_t first,
+                             std::int64_t n_global, bool inject_failure, H5Handle &file_space, H5Handle &dset,
+                             H5Handle &mem_space, std::vector<unsigned char> &buffer) {
   PetscFunctionBeginUser;
   const int ndims = f.components > 1 ? 2 : 1;
   const hsize_t comps = static_cast<hsize_t>(f.components);
@@ -187,8 +190,7 @@ PetscErrorCode prepare_field(hid_t group, const OutputField &f, const Particles 
   const hsize_t count[2] = {rows, comps};
 
   H5Call(file_space.id = H5Screate_simple(ndims, dims, nullptr));
-  H5Call(dset.id = H5Dcreate2(group, f.name, file_type(f.type), file_space.id, H5P_DEFAULT,
-                              H5P_DEFAULT, H5P_DEFAULT));
+  H5Call(dset.id = H5Dcreate2(group, f.name, file_type(f.type), file_space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   PetscCall(write_string_attribute(dset.id, "unit", f.unit));
   PetscCall(write_string_attribute(dset.id, "description", f.description));
   PetscCheck(!inject_failure, PETSC_COMM_SELF, PETSC_ERR_LIB,
@@ -202,9 +204,9 @@ PetscErrorCode prepare_field(hid_t group, const OutputField &f, const Particles 
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode write_field(MPI_Comm comm, const std::string &file_name, hid_t group, hid_t dxpl,
-                           const OutputField &f, const Particles &p, int rank, std::int64_t first,
-                           std::int64_t n_global, bool inject_failure, std::vector<unsigned char> &buffer) {
+PetscErrorCode write_field(MPI_Comm comm, const std::string &file_name, hid_t group, hid_t dxpl, const OutputField &f,
+                           const Particles &p, int rank, std::int64_t first, std::int64_t n_global, bool inject_failure,
+                           std::vector<unsigned char> &buffer) {
   PetscFunctionBeginUser;
   H5Handle file_space(H5Sclose), dset(H5Dclose), mem_space(H5Sclose);
   const PetscErrorCode prepared =
@@ -215,9 +217,11 @@ PetscErrorCode write_field(MPI_Comm comm, const std::string &file_name, hid_t gr
   // (undefined address) even though nothing is selected; n_global is the same on every rank,
   // so all ranks skip together.
   if (n_global > 0)
-    PetscCall(agree_on_status(comm, write_status(H5Dwrite(dset.id, memory_type(f.type), mem_space.id, file_space.id,
-                                                          dxpl, buffer.data()), rank, f.name),
-                              file_name, f.name));
+    PetscCall(agree_on_status(
+        comm,
+        write_status(H5Dwrite(dset.id, memory_type(f.type), mem_space.id, file_space.id, dxpl, buffer.data()), rank,
+                     f.name),
+        file_name, f.name));
 
   PetscCall(mem_space.close());
   PetscCall(dset.close());
@@ -228,24 +232,23 @@ PetscErrorCode write_field(MPI_Comm comm, const std::string &file_name, hid_t gr
 // Rank 0 writes the whole array; the others take part in the collective call with nothing.
 template <typename T>
 PetscErrorCode write_replicated_array(MPI_Comm comm, const std::string &file_name, hid_t group, hid_t dxpl,
-                                      const char *name, hid_t disk_type,
-                                      hid_t mem_type, const std::vector<T> &values, int rank) {
+                                      const char *name, hid_t disk_type, hid_t mem_type, const std::vector<T> &values,
+                                      int rank) {
   PetscFunctionBeginUser;
   const hsize_t n = values.size();
   H5Handle file_space(H5Sclose);
   H5Call(file_space.id = H5Screate_simple(1, &n, nullptr));
   H5Handle dset(H5Dclose);
-  H5Call(dset.id = H5Dcreate2(group, name, disk_type, file_space.id, H5P_DEFAULT, H5P_DEFAULT,
-                              H5P_DEFAULT));
+  H5Call(dset.id = H5Dcreate2(group, name, disk_type, file_space.id, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
   if (n > 0) {  // see write_field: an empty dataset has no storage
     H5Handle mem_space(H5Sclose);
     H5Call(mem_space.id = H5Screate_simple(1, &n, nullptr));
     const hsize_t start = 0;
     PetscCall(select_rows(file_space.id, mem_space.id, &start, &n, rank == 0 ? n : 0));
     // Only rank 0 writes bytes, so only it can fail: see agree_on_status.
-    PetscCall(agree_on_status(comm, write_status(H5Dwrite(dset.id, mem_type, mem_space.id, file_space.id, dxpl,
-                                                          values.data()), rank, name),
-                              file_name, name));
+    PetscCall(agree_on_status(
+        comm, write_status(H5Dwrite(dset.id, mem_type, mem_space.id, file_space.id, dxpl, values.data()), rank, name),
+        file_name, name));
     PetscCall(mem_space.close());
   }
   PetscCall(dset.close());
@@ -253,8 +256,8 @@ PetscErrorCode write_replicated_array(MPI_Comm comm, const std::string &file_nam
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode write_state(MPI_Comm comm, const std::string &file_name, hid_t file, hid_t dxpl,
-                           const H5State &state, int rank) {
+PetscErrorCode write_state(MPI_Comm comm, const std::string &file_name, hid_t file, hid_t dxpl, const H5State &state,
+                           int rank) {
   PetscFunctionBeginUser;
   H5Handle group(H5Gclose);
   H5Call(group.id = H5Gcreate2(file, "state", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
@@ -264,16 +267,17 @@ PetscErrorCode write_state(MPI_Comm comm, const std::string &file_name, hid_t fi
     PetscCall(write_scalar_attribute(group.id, name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, &v));
   for (const auto &[name, v] : state.strings) PetscCall(write_string_attribute(group.id, name.c_str(), v));
   for (const auto &[name, v] : state.real_arrays)
-    PetscCall(write_replicated_array(comm, file_name, group.id, dxpl, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v, rank));
+    PetscCall(write_replicated_array(comm, file_name, group.id, dxpl, name.c_str(), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
+                                     v, rank));
   for (const auto &[name, v] : state.int_arrays)
-    PetscCall(write_replicated_array(comm, file_name, group.id, dxpl, name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, v, rank));
+    PetscCall(write_replicated_array(comm, file_name, group.id, dxpl, name.c_str(), H5T_STD_I64LE, H5T_NATIVE_INT64, v,
+                                     rank));
   PetscCall(group.close());
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode write_file(MPI_Comm comm, const std::string &file_name, const Particles &p,
-                          double time, std::int64_t step, double dt,
-                          const std::string &options_text, const H5State *state) {
+PetscErrorCode write_file(MPI_Comm comm, const std::string &file_name, const Particles &p, double time,
+                          std::int64_t step, double dt, const std::string &options_text, const H5State *state) {
   PetscFunctionBeginUser;
   const std::int64_t n_local = static_cast<std::int64_t>(p.n_owned);
   std::int64_t first = 0, n_global = 0;
@@ -303,8 +307,8 @@ PetscErrorCode write_file(MPI_Comm comm, const std::string &file_name, const Par
   const bool inject = write_failure_injected(file_name, rank);
   int field_index = 0;
   for (const OutputField &f : output_fields())
-    PetscCall(write_field(comm, file_name, group.id, dxpl.id, f, p, rank, first, n_global,
-                          field_index++ == 2 && inject, buffer));
+    PetscCall(write_field(comm, file_name, group.id, dxpl.id, f, p, rank, first, n_global, field_index++ == 2 && inject,
+                          buffer));
   if (state) PetscCall(write_state(comm, file_name, file.id, dxpl.id, *state, rank));
 
   PetscCall(dxpl.close());
@@ -317,8 +321,7 @@ PetscErrorCode write_file(MPI_Comm comm, const std::string &file_name, const Par
 
 // Opens a field's dataset and checks it has the shape the table promises, so a file from an
 // incompatible writer fails loudly instead of being misread.
-PetscErrorCode open_field(hid_t group, const OutputField &f, H5Handle &dset, H5Handle &file_space,
-                          std::int64_t &rows) {
+PetscErrorCode open_field(hid_t group, const OutputField &f, H5Handle &dset, H5Handle &file_space, std::int64_t &rows) {
   PetscFunctionBeginUser;
   H5Call(dset.id = H5Dopen2(group, f.name, H5P_DEFAULT));
   H5Call(file_space.id = H5Dget_space(dset.id));
@@ -329,9 +332,9 @@ PetscErrorCode open_field(hid_t group, const OutputField &f, H5Handle &dset, H5H
              "dataset /particles/%s has %d dimensions, expected %d", f.name, ndims, expected);
   hsize_t dims[2] = {0, 0};
   H5Call(H5Sget_simple_extent_dims(file_space.id, dims, nullptr));
-  PetscCheck(ndims == 1 || dims[1] == static_cast<hsize_t>(f.components), PETSC_COMM_SELF,
-             PETSC_ERR_FILE_UNEXPECTED, "dataset /particles/%s has %llu components, expected %d",
-             f.name, static_cast<unsigned long long>(dims[1]), f.components);
+  PetscCheck(ndims == 1 || dims[1] == static_cast<hsize_t>(f.components), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
+             "dataset /particles/%s has %llu components, expected %d", f.name, static_cast<unsigned long long>(dims[1]),
+             f.components);
   rows = static_cast<std::int64_t>(dims[0]);
   PetscFunctionReturn(0);
 }
@@ -351,7 +354,8 @@ PetscErrorCode check_free_space(MPI_Comm comm, const std::string &path, const Pa
   double need = 0, have = -1;
   if (rank == 0) {
     std::size_t row = 0;
-    for (const OutputField &f : output_fields()) row += static_cast<std::size_t>(f.components) * field_type_size(f.type);
+    for (const OutputField &f : output_fields())
+      row += static_cast<std::size_t>(f.components) * field_type_size(f.type);
     need = static_cast<double>(n_global) * row + 2.0 * options_text.size() + 64.0 * 1024;
     if (state) {
       for (const auto &[name, v] : state->real_arrays) need += 8.0 * v.size() + 1024;
@@ -360,8 +364,9 @@ PetscErrorCode check_free_space(MPI_Comm comm, const std::string &path, const Pa
       for (const auto &[name, v] : state->strings) need += v.size();
     }
     std::error_code ec;
-    const std::filesystem::path dir = std::filesystem::path(path).has_parent_path() ? std::filesystem::path(path).parent_path()
-                                                                                     : std::filesystem::path(".");
+    const std::filesystem::path dir = std::filesystem::path(path).has_parent_path()
+                                          ? std::filesystem::path(path).parent_path()
+                                          : std::filesystem::path(".");
     const auto info = std::filesystem::space(dir, ec);
     if (!ec) have = static_cast<double>(info.available);
   }
@@ -377,9 +382,8 @@ PetscErrorCode check_free_space(MPI_Comm comm, const std::string &path, const Pa
 
 }  // namespace
 
-PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const Particles &p,
-                                  double time, std::int64_t step, double dt,
-                                  const std::string &options_text, const H5State *state) {
+PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const Particles &p, double time,
+                                  std::int64_t step, double dt, const std::string &options_text, const H5State *state) {
   PetscFunctionBeginUser;
   const std::string tmp = path + ".tmp";
   PetscCall(check_free_space(comm, path, p, options_text, state));
@@ -394,13 +398,12 @@ PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const 
   if (rank == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) rename_errno = errno ? errno : EIO;
   // Every rank must return the same code, or the ranks would part ways at the next collective.
   PetscCallMPI(MPI_Bcast(&rename_errno, 1, MPI_INT, 0, comm));
-  PetscCheck(rename_errno == 0, comm, PETSC_ERR_FILE_WRITE, "cannot rename %s to %s: %s",
-             tmp.c_str(), path.c_str(), std::strerror(rename_errno));
+  PetscCheck(rename_errno == 0, comm, PETSC_ERR_FILE_WRITE, "cannot rename %s to %s: %s", tmp.c_str(), path.c_str(),
+             std::strerror(rename_errno));
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particles &p,
-                                 H5Header &header) {
+PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particles &p, H5Header &header) {
   PetscFunctionBeginUser;
   PetscCall(read_particles_h5_rows(comm, path, -1, 0, p, header));
   PetscFunctionReturn(0);
@@ -459,9 +462,8 @@ PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, st
     std::int64_t rows = 0;
     PetscCall(open_field(group.id, f, dset, file_space, rows));
     PetscCheck(rows == h.n_global, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
-               "dataset /particles/%s has %lld rows but /particles/%s has %lld", f.name,
-               static_cast<long long>(rows), fields.front().name,
-               static_cast<long long>(h.n_global));
+               "dataset /particles/%s has %lld rows but /particles/%s has %lld", f.name, static_cast<long long>(rows),
+               fields.front().name, static_cast<long long>(h.n_global));
     const hsize_t comps = static_cast<hsize_t>(f.components);
     const hsize_t start[2] = {static_cast<hsize_t>(first), 0};
     const hsize_t count[2] = {static_cast<hsize_t>(n_local), comps};
@@ -470,8 +472,7 @@ PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, st
     PetscCall(select_rows(file_space.id, mem_space.id, start, count, n_local));
     if (h.n_global > 0) {  // see write_field: an empty dataset has no storage to read
       buffer.resize(std::max<std::size_t>(1, n_local * comps * field_type_size(f.type)));
-      H5Call(H5Dread(dset.id, memory_type(f.type), mem_space.id, file_space.id, dxpl.id,
-                     buffer.data()));
+      H5Call(H5Dread(dset.id, memory_type(f.type), mem_space.id, file_space.id, dxpl.id, buffer.data()));
       f.unpack(buffer.data(), n_local, q);
     }
     PetscCall(mem_space.close());

@@ -30,9 +30,8 @@ namespace mpsflume {
 // A failed write may leave `path + ".tmp"` behind; the next write to `path` truncates it.
 // `state`, when given, must be the same on every rank.
 struct H5State;
-PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const Particles &p,
-                                  double time, std::int64_t step, double dt,
-                                  const std::string &options_text,
+PetscErrorCode write_particles_h5(MPI_Comm comm, const std::string &path, const Particles &p, double time,
+                                  std::int64_t step, double dt, const std::string &options_text,
                                   const H5State *state = nullptr);
 
 // Named run state stored beside the particles, in full precision. The names are the HDF5
@@ -56,13 +55,12 @@ struct H5Header {
 // Collective on comm. Replaces the contents of `p` with rows [rank*N/size, (rank+1)*N/size)
 // of the file as owned particles (n_ghost = 0, row = -1). Any number of ranks can read a
 // file written by any other number.
-PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particles &p,
-                                 H5Header &header);
+PetscErrorCode read_particles_h5(MPI_Comm comm, const std::string &path, Particles &p, H5Header &header);
 // Collective on comm. As above, but this rank reads rows [first, first + count) instead of the
 // even slice (a restart on the writer's rank count gives every rank back its own rows, in
 // their order).
-PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, std::int64_t first,
-                                      std::int64_t count, Particles &p, H5Header &header);
+PetscErrorCode read_particles_h5_rows(MPI_Comm comm, const std::string &path, std::int64_t first, std::int64_t count,
+                                      Particles &p, H5Header &header);
 // Collective on comm. Every rank reads the whole /state group (it is small).
 PetscErrorCode read_state_h5(MPI_Comm comm, const std::string &path, H5State &state);
 

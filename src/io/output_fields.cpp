@@ -10,8 +10,8 @@ namespace mpsflume {
 namespace {
 
 template <auto Member>
-using member_value_t = typename std::remove_cv_t<
-    std::remove_reference_t<decltype(std::declval<const Particles &>().*Member)>>::value_type;
+using member_value_t =
+    typename std::remove_cv_t<std::remove_reference_t<decltype(std::declval<const Particles &>().*Member)>>::value_type;
 
 template <typename T>
 constexpr FieldType field_type_of() {
@@ -55,11 +55,10 @@ struct Components {
 };
 
 template <auto... Members>
-OutputField make_field(const char *name, FieldRole role, const char *unit,
-                       const char *description) {
+OutputField make_field(const char *name, FieldRole role, const char *unit, const char *description) {
   using C = Components<Members...>;
-  return OutputField{name, field_type_of<typename C::T>(), static_cast<int>(C::count), role, unit,
-                     description, &C::pack, &C::unpack};
+  return OutputField{
+      name, field_type_of<typename C::T>(), static_cast<int>(C::count), role, unit, description, &C::pack, &C::unpack};
 }
 
 // owner_rank: the rank that held the particle when the file was written. Not state: a
@@ -74,10 +73,8 @@ void pack_owner_rank(const Particles & /*p*/, std::size_t n, int rank, void *out
 
 const std::vector<OutputField> &output_fields() {
   static const std::vector<OutputField> fields = {
-      make_field<&Particles::x, &Particles::y>("position", FieldRole::kGeometry, "m",
-                                               "particle position (x, y)"),
-      make_field<&Particles::u, &Particles::v>("velocity", FieldRole::kAttribute, "m/s",
-                                               "particle velocity (u, v)"),
+      make_field<&Particles::x, &Particles::y>("position", FieldRole::kGeometry, "m", "particle position (x, y)"),
+      make_field<&Particles::u, &Particles::v>("velocity", FieldRole::kAttribute, "m/s", "particle velocity (u, v)"),
       make_field<&Particles::p>("pressure", FieldRole::kAttribute, "Pa", "particle pressure"),
       make_field<&Particles::n>("number_density", FieldRole::kAttribute, "1",
                                 "particle number density (dimensionless) at the density radius"),
@@ -91,8 +88,8 @@ const std::vector<OutputField> &output_fields() {
       make_field<&Particles::id>("id", FieldRole::kAttribute, "",
                                  "stable global particle id (file order is not id order)"),
       OutputField{"owner_rank", FieldType::kInt32, 1, FieldRole::kAttribute, "",
-                  "MPI rank that owned the particle when the file was written (not read back)",
-                  &pack_owner_rank, nullptr},
+                  "MPI rank that owned the particle when the file was written (not read back)", &pack_owner_rank,
+                  nullptr},
   };
   return fields;
 }

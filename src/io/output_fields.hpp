@@ -16,10 +16,14 @@ enum class FieldType { kFloat64, kInt32, kInt64, kUInt8 };
 
 constexpr std::size_t field_type_size(FieldType t) {
   switch (t) {
-    case FieldType::kFloat64: return 8;
-    case FieldType::kInt32: return 4;
-    case FieldType::kInt64: return 8;
-    case FieldType::kUInt8: return 1;
+    case FieldType::kFloat64:
+      return 8;
+    case FieldType::kInt32:
+      return 4;
+    case FieldType::kInt64:
+      return 8;
+    case FieldType::kUInt8:
+      return 1;
   }
   return 0;
 }
@@ -28,11 +32,11 @@ constexpr std::size_t field_type_size(FieldType t) {
 enum class FieldRole { kGeometry, kAttribute };
 
 struct OutputField {
-  const char *name;         // dataset name under /particles
+  const char *name;  // dataset name under /particles
   FieldType type;
-  int components;           // 1: dataset is N; c > 1: dataset is N x c (row-major)
+  int components;  // 1: dataset is N; c > 1: dataset is N x c (row-major)
   FieldRole role;
-  const char *unit;         // "1" for dimensionless numbers, "" for labels and flags
+  const char *unit;  // "1" for dimensionless numbers, "" for labels and flags
   const char *description;
   // Interleaves entries [0, count) of the field's Particles arrays into `out`, which holds
   // count * components elements of `type` (no alignment required). `rank` is the writing

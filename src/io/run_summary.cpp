@@ -11,10 +11,15 @@ namespace {
 
 nlohmann::json breaker_json(const RunSummary::Breaker &b) {
   const BreakerEvents &be = b.events;
-  nlohmann::json br = {{"plunging", be.jet && be.touchdown}, {"jet", be.jet}, {"touchdown", be.touchdown},
-                       {"cell", b.cell}, {"min_cells", b.min_cells}, {"window", b.window},
+  nlohmann::json br = {{"plunging", be.jet && be.touchdown},
+                       {"jet", be.jet},
+                       {"touchdown", be.touchdown},
+                       {"cell", b.cell},
+                       {"min_cells", b.min_cells},
+                       {"window", b.window},
                        {"pocket_probes", b.pocket_probes},
-                       {"max_splash_particles", be.max_splash_particles}, {"max_splash_time", be.max_splash_time}};
+                       {"max_splash_particles", be.max_splash_particles},
+                       {"max_splash_time", be.max_splash_time}};
   if (be.jet) br["jet_emission"] = {{"time", be.jet_time}, {"x", be.jet_x}, {"y", be.jet_y}};
   if (be.first_jet) br["first_overhang"] = {{"time", be.first_jet_time}, {"x", be.first_jet_x}, {"y", be.first_jet_y}};
   nlohmann::json overhangs = nlohmann::json::array();
@@ -32,22 +37,34 @@ nlohmann::json wave_json(const RunSummary::Wave &w) {
   if (w.paddle_gain != 1.0) j["paddle_gain"] = w.paddle_gain;
   const PistonWavemaker &m = *w.wavemaker;
   if (const CnoidalWave *cw = m.cnoidal_wave()) {
-    j["theory"] = {{"celerity", cw->C}, {"wavelength", cw->L}, {"crest_elevation", cw->eta_crest},
-                   {"trough_elevation", cw->eta_trough}, {"ursell", cw->ursell}, {"m", cw->m},
-                   {"one_minus_m", cw->m1}, {"depth", cw->h}};
+    j["theory"] = {{"celerity", cw->C},
+                   {"wavelength", cw->L},
+                   {"crest_elevation", cw->eta_crest},
+                   {"trough_elevation", cw->eta_trough},
+                   {"ursell", cw->ursell},
+                   {"m", cw->m},
+                   {"one_minus_m", cw->m1},
+                   {"depth", cw->h}};
   } else if (const SolitaryWave *sw = m.solitary_wave()) {
     j["theory"] = {{"celerity", sw->c}, {"stroke", stroke(*sw)}, {"depth", sw->h}};
   } else if (const IrregularWave *iw = m.irregular_wave()) {
     const IrregularWaveSpec &sp = iw->spec();
     // density_scale: S(f) = density_scale * shape(f) (irregular_wave.hpp), the target the
     // spectrum plots compare against.
-    j["theory"] = {{"spectrum", to_string(sp.spectrum)}, {"hm0", sp.hm0}, {"tp", sp.tp},
+    j["theory"] = {{"spectrum", to_string(sp.spectrum)},
+                   {"hm0", sp.hm0},
+                   {"tp", sp.tp},
                    {"gamma", iw->gamma()},
-                   {"seed", sp.seed}, {"components", sp.components},
-                   {"f_min", kBandLow * iw->fp()}, {"f_max", kBandHigh * iw->fp()}, {"df", iw->df()},
+                   {"seed", sp.seed},
+                   {"components", sp.components},
+                   {"f_min", kBandLow * iw->fp()},
+                   {"f_max", kBandHigh * iw->fp()},
+                   {"df", iw->df()},
                    {"density_scale", iw->density_scale()},
-                   {"dropped_fraction", iw->dropped_fraction()}, {"kp_h", iw->kp_h()},
-                   {"significant_stroke", iw->significant_stroke()}, {"depth", iw->depth()},
+                   {"dropped_fraction", iw->dropped_fraction()},
+                   {"kp_h", iw->kp_h()},
+                   {"significant_stroke", iw->significant_stroke()},
+                   {"depth", iw->depth()},
                    {"ramp_periods", sp.ramp_periods}};
     // The component table itself, so that post-processing can rebuild the target
     // surface eta(x, t) = sum a cos(omega t + phase - k x) at a gauge.
@@ -60,34 +77,45 @@ nlohmann::json wave_json(const RunSummary::Wave &w) {
     }
     j["components"] = {{"f", f}, {"amplitude", a}, {"k", k}, {"phase", phase}};
   } else if (const RegularWave *rw = m.regular_wave()) {
-    j["theory"] = {{"order", rw->order}, {"celerity", rw->C}, {"wavelength", rw->L}, {"kh", rw->kh},
-                   {"stroke", rw->stroke}, {"paddle_second", rw->paddle_second}, {"a2", rw->a2},
-                   {"ursell", rw->ursell}, {"depth", rw->h}};
+    j["theory"] = {{"order", rw->order}, {"celerity", rw->C},    {"wavelength", rw->L},
+                   {"kh", rw->kh},       {"stroke", rw->stroke}, {"paddle_second", rw->paddle_second},
+                   {"a2", rw->a2},       {"ursell", rw->ursell}, {"depth", rw->h}};
   }
   return j;
 }
 
 void add_flume(const RunSummary::Flume &fl, double t, nlohmann::json &j) {
   const FlumeLayout &layout = fl.layout;
-  j["flume"] = {{"still_water_depth", layout.depth}, {"x_toe", layout.x_toe}, {"slope", layout.slope},
+  j["flume"] = {{"still_water_depth", layout.depth},
+                {"x_toe", layout.x_toe},
+                {"slope", layout.slope},
                 {"permeable_thickness", layout.permeable ? layout.permeable_thickness : 0.0}};
   if (fl.max_runup)
-    j["max_runup"] = {{"elevation", fl.max_runup->elevation}, {"time", fl.max_runup->time},
+    j["max_runup"] = {{"elevation", fl.max_runup->elevation},
+                      {"time", fl.max_runup->time},
                       {"shoreline_x", fl.max_runup->shoreline_x}};
   j["breaker"] = breaker_json(fl.breaker);
   j["wall_reflections"] = fl.wall_reflections;
   if (fl.overtopping) {
     const OvertoppingState &o = fl.overtopping->state;
-    j["overtopping"] = {{"crest_height", layout.crest_y - layout.depth}, {"crest_width", layout.x_crest_land - layout.x_crest},
-                        {"crest_x", layout.x_crest}, {"crest_x_landward", layout.x_crest_land},
-                        {"volume_per_width", fl.overtopping->volume_per_width}, {"particles", o.particles},
-                        {"mean_discharge", fl.overtopping->mean_discharge},
-                        {"window", o.first_time >= 0 ? nlohmann::json::array({o.first_time, t}) : nlohmann::json(nullptr)}};
+    j["overtopping"] = {
+        {"crest_height", layout.crest_y - layout.depth},
+        {"crest_width", layout.x_crest_land - layout.x_crest},
+        {"crest_x", layout.x_crest},
+        {"crest_x_landward", layout.x_crest_land},
+        {"volume_per_width", fl.overtopping->volume_per_width},
+        {"particles", o.particles},
+        {"mean_discharge", fl.overtopping->mean_discharge},
+        {"window", o.first_time >= 0 ? nlohmann::json::array({o.first_time, t}) : nlohmann::json(nullptr)}};
   }
   if (fl.absorption) {
     const PaddleAbsorptionParams &a = *fl.absorption;
-    j["paddle_absorption"] = {{"mode", a.mode}, {"filter_time", a.filter_time}, {"mean_time", a.mean_time},
-                              {"drift_time", a.drift_time}, {"gauge_offset", a.gauge_offset}, {"gain", a.gain},
+    j["paddle_absorption"] = {{"mode", a.mode},
+                              {"filter_time", a.filter_time},
+                              {"mean_time", a.mean_time},
+                              {"drift_time", a.drift_time},
+                              {"gauge_offset", a.gauge_offset},
+                              {"gain", a.gain},
                               {"final_correction", fl.paddle_final_correction}};
   }
   if (fl.wave) j["wave"] = wave_json(*fl.wave);
@@ -107,8 +135,8 @@ nlohmann::json run_summary_json(const RunSummary &s) {
   j["checkpoint"] = s.checkpoint.empty() ? nlohmann::json(nullptr) : nlohmann::json(s.checkpoint);
   j["restarts"] = s.restarts;
   if (s.restarted_from)
-    j["restarted_from"] = {{"file", s.restarted_from->file}, {"step", s.restarted_from->step},
-                           {"time", s.restarted_from->time}};
+    j["restarted_from"] = {
+        {"file", s.restarted_from->file}, {"step", s.restarted_from->step}, {"time", s.restarted_from->time}};
   if (s.stopped_on_signal) j["signal"] = s.signal;
   j["steps"] = s.steps;
   j["simulated_time"] = s.simulated_time;
@@ -116,9 +144,12 @@ nlohmann::json run_summary_json(const RunSummary &s) {
   nlohmann::json phase_seconds = nlohmann::json::object();
   for (const auto &[name, seconds] : s.phase_seconds) phase_seconds[name] = seconds;
   j["phase_seconds"] = phase_seconds;
-  j["particles"] = {{"total", total},          {"fluid", by_kind[kFluid]},
-                    {"wall", by_kind[kWall]},  {"dummy", by_kind[kDummy]},
-                    {"wavemaker_wall", by_kind[kWavemakerWall]}, {"wavemaker_dummy", by_kind[kWavemakerDummy]}};
+  j["particles"] = {{"total", total},
+                    {"fluid", by_kind[kFluid]},
+                    {"wall", by_kind[kWall]},
+                    {"dummy", by_kind[kDummy]},
+                    {"wavemaker_wall", by_kind[kWavemakerWall]},
+                    {"wavemaker_dummy", by_kind[kWavemakerDummy]}};
   j["ranks"] = s.ranks;
   j["ppe_iterations"] = {{"mean", s.steps > 0 ? static_cast<double>(s.ppe_iterations_sum) / s.steps : 0.0},
                          {"max", s.ppe_iterations_max}};
@@ -129,28 +160,38 @@ nlohmann::json run_summary_json(const RunSummary &s) {
   j["outputs"] = s.outputs;
   j["d0"] = s.d0;
   nlohmann::json first = nlohmann::json::array();
-  for (const EscapedParticle &e : s.escaped.first) first.push_back({{"time", e.time}, {"id", e.id}, {"x", e.x}, {"y", e.y}});
+  for (const EscapedParticle &e : s.escaped.first)
+    first.push_back({{"time", e.time}, {"id", e.id}, {"x", e.x}, {"y", e.y}});
   j["escaped_particles"] = {{"policy", s.escape_policy == EscapePolicy::kRemove ? "remove" : "stop"},
-                            {"removed", s.escaped.removed}, {"first", first}};
+                            {"removed", s.escaped.removed},
+                            {"first", first}};
   if (s.flume) add_flume(*s.flume, s.simulated_time, j);
   if (s.drop) j["drop"] = {{"radius", s.drop->radius}, {"strain_rate", s.drop->strain_rate}};
   if (s.standing_wave) {
     const RunSummary::StandingWave &sw = *s.standing_wave;
     const StandingWaveTheory &th = sw.theory;
-    j["standing_wave"] = {{"amplitude", sw.params.amplitude}, {"mode", sw.params.mode},
-                          {"length", sw.length}, {"depth", sw.depth}, {"k", th.k}, {"omega", th.omega},
-                          {"period", th.period}, {"wavelength", th.wavelength}};
+    j["standing_wave"] = {{"amplitude", sw.params.amplitude},
+                          {"mode", sw.params.mode},
+                          {"length", sw.length},
+                          {"depth", sw.depth},
+                          {"k", th.k},
+                          {"omega", th.omega},
+                          {"period", th.period},
+                          {"wavelength", th.wavelength}};
   }
   if (s.gauges)
-    j["gauges"] = {{"x", s.gauges->x}, {"reading", s.gauges->reading}, {"window", s.gauges->window},
+    j["gauges"] = {{"x", s.gauges->x},
+                   {"reading", s.gauges->reading},
+                   {"window", s.gauges->window},
                    {"still_level", s.gauges->still_level}};
   nlohmann::json rebalances = nlohmann::json::array();
   for (const auto &r : s.rebalances)
-    rebalances.push_back({{"step", r.step}, {"imbalance_before", r.imbalance_before},
-                          {"imbalance_after", r.imbalance_after}, {"moved", r.moved_global}});
-  j["decomposition"] = {{"balance_threshold", s.balance_threshold},
-                        {"imbalance_final", s.imbalance_final},
-                        {"rebalances", rebalances}};
+    rebalances.push_back({{"step", r.step},
+                          {"imbalance_before", r.imbalance_before},
+                          {"imbalance_after", r.imbalance_after},
+                          {"moved", r.moved_global}});
+  j["decomposition"] = {
+      {"balance_threshold", s.balance_threshold}, {"imbalance_final", s.imbalance_final}, {"rebalances", rebalances}};
   return j;
 }
 

@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
 #include <petscsys.h>
+#include <nlohmann/json.hpp>
 
 #include "boundary/breaker_detector.hpp"
 #include "boundary/escaped_particles.hpp"
@@ -30,8 +30,8 @@ namespace mpsflume {
 struct RunSummary {
   std::string case_name, case_type;
   bool stopped_on_signal = false;
-  int signal = 0;                 // the signal that stopped it (with stopped_on_signal)
-  std::string checkpoint;         // the last one written or restarted from; empty: none
+  int signal = 0;          // the signal that stopped it (with stopped_on_signal)
+  std::string checkpoint;  // the last one written or restarted from; empty: none
   PetscInt restarts = 0;
   struct Restart {
     std::string file;
@@ -75,8 +75,8 @@ struct RunSummary {
     std::int64_t wall_reflections = 0;
     std::optional<Overtopping> overtopping;            // a flume with a crest
     std::optional<PaddleAbsorptionParams> absorption;  // -paddle_absorption linear
-    double paddle_final_correction = 0.0;               // m, with absorption
-    std::optional<Wave> wave;                           // a flume with a wavemaker
+    double paddle_final_correction = 0.0;              // m, with absorption
+    std::optional<Wave> wave;                          // a flume with a wavemaker
   };
   std::optional<Flume> flume;
   std::optional<DropParams> drop;

@@ -17,12 +17,23 @@ std::string xml_escape(const std::string &s) {
   out.reserve(s.size());
   for (const char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -31,10 +42,14 @@ std::string xml_escape(const std::string &s) {
 // XDMF names element types by NumberType plus Precision in bytes.
 const char *xdmf_number_type(FieldType t) {
   switch (t) {
-    case FieldType::kFloat64: return "Float";
-    case FieldType::kInt32: return "Int";
-    case FieldType::kInt64: return "Int";
-    case FieldType::kUInt8: return "UChar";
+    case FieldType::kFloat64:
+      return "Float";
+    case FieldType::kInt32:
+      return "Int";
+    case FieldType::kInt64:
+      return "Int";
+    case FieldType::kUInt8:
+      return "UChar";
   }
   return "";
 }
@@ -52,9 +67,8 @@ std::string data_item(const OutputField &f, const std::string &h5_file, std::int
   std::ostringstream s;
   s << "<DataItem Dimensions=\"" << n;
   if (f.components > 1) s << ' ' << f.components;
-  s << "\" NumberType=\"" << xdmf_number_type(f.type) << "\" Precision=\""
-    << field_type_size(f.type) << "\" Format=\"HDF\">" << xml_escape(h5_file) << ":/particles/"
-    << f.name << "</DataItem>";
+  s << "\" NumberType=\"" << xdmf_number_type(f.type) << "\" Precision=\"" << field_type_size(f.type)
+    << "\" Format=\"HDF\">" << xml_escape(h5_file) << ":/particles/" << f.name << "</DataItem>";
   return s.str();
 }
 
@@ -94,8 +108,8 @@ std::string XdmfWriter::document() const {
           << "          " << data_item(f, st.h5_file, st.n_global) << "\n"
           << "        </Geometry>\n";
       } else {
-        s << "        <Attribute Name=\"" << f.name << "\" AttributeType=\""
-          << xdmf_attribute_type(f.components) << "\" Center=\"Node\">\n"
+        s << "        <Attribute Name=\"" << f.name << "\" AttributeType=\"" << xdmf_attribute_type(f.components)
+          << "\" Center=\"Node\">\n"
           << "          " << data_item(f, st.h5_file, st.n_global) << "\n"
           << "        </Attribute>\n";
       }
@@ -118,8 +132,7 @@ PetscErrorCode XdmfWriter::add(MPI_Comm comm, const std::string &h5_file_name_re
   PetscCall(write_document(comm, &err));
   if (err != 0) {
     steps_.pop_back();  // the document on disk does not list it, so neither do we
-    SETERRQ(comm, PETSC_ERR_FILE_WRITE, "cannot write XDMF document %s: %s", path().c_str(),
-            std::strerror(err));
+    SETERRQ(comm, PETSC_ERR_FILE_WRITE, "cannot write XDMF document %s: %s", path().c_str(), std::strerror(err));
   }
   PetscFunctionReturn(0);
 }

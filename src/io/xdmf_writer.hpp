@@ -21,8 +21,7 @@ class XdmfWriter {
   // Collective on comm; call after the HDF5 file is complete (after write_particles_h5).
   // Appends one time step and rewrites the whole document on rank 0, through a temporary file
   // and a rename, so the document on disk is always complete and lists only existing outputs.
-  PetscErrorCode add(MPI_Comm comm, const std::string &h5_file_name_relative, double time,
-                     std::int64_t n_global);
+  PetscErrorCode add(MPI_Comm comm, const std::string &h5_file_name_relative, double time, std::int64_t n_global);
 
   struct Step {
     std::string h5_file;

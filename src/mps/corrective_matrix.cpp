@@ -56,9 +56,8 @@ std::size_t compute_corrective_matrices(const Particles &p, const NeighborList &
   return fallbacks;
 }
 
-void compute_corrected_gradient(const Particles &p, const NeighborList &list, const double *phi,
-                                const MpsConstants &c, const std::vector<CorrectiveMatrix> &matrices, double *gx,
-                                double *gy) {
+void compute_corrected_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
+                                const std::vector<CorrectiveMatrix> &matrices, double *gx, double *gy) {
   gradient_sum(p, list, c.re_density, DifferenceTerm{phi}, CorrectedScale{1.0 / c.n0_density, matrices.data()}, gx, gy);
 }
 

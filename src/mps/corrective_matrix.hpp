@@ -28,8 +28,7 @@ std::size_t compute_corrective_matrices(const Particles &p, const NeighborList &
 
 // <grad phi>_i = C_i (1/n0) sum_j (phi_j - phi_i) r_ij w(r_ij) / r_ij^2 over the same
 // neighbours, for owned i.
-void compute_corrected_gradient(const Particles &p, const NeighborList &list, const double *phi,
-                                const MpsConstants &c, const std::vector<CorrectiveMatrix> &matrices, double *gx,
-                                double *gy);
+void compute_corrected_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
+                                const std::vector<CorrectiveMatrix> &matrices, double *gx, double *gy);
 
 }  // namespace mpsflume

@@ -44,7 +44,8 @@ void stabilize(const Particles &p, const NeighborList &list, double coefficient,
 
 void compute_dynamic_stabilization(const Particles &p, const NeighborList &list, double distance, double coefficient,
                                    double dt, double *u_new, double *v_new) {
-  stabilize(p, list, coefficient, dt, [distance](std::size_t, std::size_t) { return distance; }, u_new, v_new);
+  stabilize(
+      p, list, coefficient, dt, [distance](std::size_t, std::size_t) { return distance; }, u_new, v_new);
 }
 
 void compute_local_spacing(const Particles &p, const NeighborList &list, double cap, double *spacing) {

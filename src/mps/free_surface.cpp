@@ -6,8 +6,7 @@
 
 namespace mpsflume {
 
-void compute_neighbor_asymmetry(const Particles &p, const NeighborList &list, double re, double n0,
-                                double *asymmetry) {
+void compute_neighbor_asymmetry(const Particles &p, const NeighborList &list, double re, double n0, double *asymmetry) {
   const double re2 = re * re;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     const double xi = p.x[i], yi = p.y[i];
@@ -70,8 +69,10 @@ void mark_by_number_density_and_asymmetry(const Particles &p, const NeighborList
 
 FreeSurfaceRuleFunction free_surface_rule(FreeSurfaceRule rule) {
   switch (rule) {
-    case FreeSurfaceRule::kAuxiliary: return mark_by_number_density_and_asymmetry;
-    case FreeSurfaceRule::kNumberDensity: break;
+    case FreeSurfaceRule::kAuxiliary:
+      return mark_by_number_density_and_asymmetry;
+    case FreeSurfaceRule::kNumberDensity:
+      break;
   }
   return mark_by_number_density;
 }

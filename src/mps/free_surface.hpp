@@ -17,8 +17,7 @@ namespace mpsflume {
 // |F_i|, F_i = (1/n0) sum_j w(r_ij) (r_i - r_j) / r_ij over the neighbours of every kind
 // within re (those the number density counts), for owned i: 0 for a full, symmetric
 // neighbourhood, largest for a particle with all its neighbours on one side.
-void compute_neighbor_asymmetry(const Particles &p, const NeighborList &list, double re, double n0,
-                                double *asymmetry);
+void compute_neighbor_asymmetry(const Particles &p, const NeighborList &list, double re, double n0, double *asymmetry);
 
 // |F| of a particle on the flat top row of a perfect square lattice (its own row and the
 // half-plane below it) at radius re_over_d0 d0; it does not depend on d0.

@@ -134,8 +134,8 @@ void local_minimum_gradient(const Particles &p, const NeighborList &list, const 
   gradient_sum(p, list, re, LocalMinimumTerm{p, list, phi, re * re}, Eq3Scale{kDim / c.n0_density}, gx, gy);
 }
 
-void plain_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
-                    double *gx, double *gy) {
+void plain_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c, double *gx,
+                    double *gy) {
   gradient_sum(p, list, c.re_density, DifferenceTerm{phi}, Eq3Scale{kDim / c.n0_density}, gx, gy);
 }
 
@@ -148,17 +148,20 @@ void symmetric_gradient(const Particles &p, const NeighborList &list, const doub
 
 Eq3GradientFunction eq3_gradient_function(GradientForm form) {
   switch (form) {
-    case GradientForm::kLocalMinimum: return local_minimum_gradient;
-    case GradientForm::kSymmetric: return symmetric_gradient;
+    case GradientForm::kLocalMinimum:
+      return local_minimum_gradient;
+    case GradientForm::kSymmetric:
+      return symmetric_gradient;
     case GradientForm::kPlain:
     case GradientForm::kCmps:
-    case GradientForm::kCorrected: break;
+    case GradientForm::kCorrected:
+      break;
   }
   return plain_gradient;
 }
 
-void compute_pressure_gradient(const Particles &p, const NeighborList &list, const double *phi,
-                               const MpsConstants &c, GradientForm form, double *gx, double *gy) {
+void compute_pressure_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
+                               GradientForm form, double *gx, double *gy) {
   eq3_gradient_function(form)(p, list, phi, c, gx, gy);
 }
 

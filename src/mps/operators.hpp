@@ -87,8 +87,8 @@ using Eq3GradientFunction = void (*)(const Particles &, const NeighborList &, co
 // gc are built on) as one function, its pair term fixed at compile time.
 Eq3GradientFunction eq3_gradient_function(GradientForm form);
 // The same, the form named at each call (tests and tools; a step resolves it once).
-void compute_pressure_gradient(const Particles &p, const NeighborList &list, const double *phi,
-                               const MpsConstants &c, GradientForm form, double *gx, double *gy);
+void compute_pressure_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
+                               GradientForm form, double *gx, double *gy);
 
 }  // namespace mpsflume
 

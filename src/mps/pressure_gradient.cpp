@@ -7,7 +7,9 @@ namespace mpsflume {
 PressureGradient::PressureGradient() : PressureGradient(MpsParams{}.gradient, MpsParams{}.gc_min_eigen_ratio) {}
 
 PressureGradient::PressureGradient(GradientForm form, double gc_min_eigen_ratio)
-    : run_(form == GradientForm::kCmps ? run_cmps : form == GradientForm::kCorrected ? run_corrected : run_eq3),
+    : run_(form == GradientForm::kCmps        ? run_cmps
+           : form == GradientForm::kCorrected ? run_corrected
+                                              : run_eq3),
       eq3_(eq3_gradient_function(form)),
       gc_min_eigen_ratio_(gc_min_eigen_ratio) {}
 
@@ -18,8 +20,7 @@ int PressureGradient::run_eq3(PressureGradient &g, const Particles &p, const Nei
 }
 
 int PressureGradient::run_cmps(PressureGradient &g, const Particles &p, const NeighborList &list, const double *phi,
-                               const MpsConstants &c, const GhostValueRefresh &refresh_ghosts, double *gx,
-                               double *gy) {
+                               const MpsConstants &c, const GhostValueRefresh &refresh_ghosts, double *gx, double *gy) {
   g.phi_hat_.resize(p.size());
   compute_local_minimum(p, list, phi, c.re_density, g.phi_hat_.data());
   if (const int err = refresh_ghosts(g.phi_hat_)) return err;

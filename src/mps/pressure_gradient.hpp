@@ -35,19 +35,19 @@ class PressureGradient {
   }
 
  private:
-  using Run = int (*)(PressureGradient &, const Particles &, const NeighborList &, const double *,
-                      const MpsConstants &, const GhostValueRefresh &, double *, double *);
-  static int run_eq3(PressureGradient &, const Particles &, const NeighborList &, const double *,
-                     const MpsConstants &, const GhostValueRefresh &, double *, double *);
-  static int run_cmps(PressureGradient &, const Particles &, const NeighborList &, const double *,
-                      const MpsConstants &, const GhostValueRefresh &, double *, double *);
+  using Run = int (*)(PressureGradient &, const Particles &, const NeighborList &, const double *, const MpsConstants &,
+                      const GhostValueRefresh &, double *, double *);
+  static int run_eq3(PressureGradient &, const Particles &, const NeighborList &, const double *, const MpsConstants &,
+                     const GhostValueRefresh &, double *, double *);
+  static int run_cmps(PressureGradient &, const Particles &, const NeighborList &, const double *, const MpsConstants &,
+                      const GhostValueRefresh &, double *, double *);
   static int run_corrected(PressureGradient &, const Particles &, const NeighborList &, const double *,
                            const MpsConstants &, const GhostValueRefresh &, double *, double *);
 
   Run run_;
   Eq3GradientFunction eq3_;  // min, plain, symmetric
   double gc_min_eigen_ratio_;
-  std::vector<double> phi_hat_;                // cmps: local minima, owned and ghosts
+  std::vector<double> phi_hat_;               // cmps: local minima, owned and ghosts
   std::vector<CorrectiveMatrix> corrective_;  // gc: owned particles' matrices
 };
 

@@ -44,11 +44,11 @@ T read_bytes(const char *&cursor) {
   return value;
 }
 
-#define MetisCall(expr)                                                                                      \
-  do {                                                                                                       \
-    const int metis_status_ = (expr);                                                                        \
-    PetscCheck(metis_status_ == METIS_OK, PETSC_COMM_SELF, PETSC_ERR_LIB, "%s failed with METIS status %d", \
-               #expr, metis_status_);                                                                        \
+#define MetisCall(expr)                                                                                            \
+  do {                                                                                                             \
+    const int metis_status_ = (expr);                                                                              \
+    PetscCheck(metis_status_ == METIS_OK, PETSC_COMM_SELF, PETSC_ERR_LIB, "%s failed with METIS status %d", #expr, \
+               metis_status_);                                                                                     \
   } while (0)
 
 // Not collective (rank 0 runs it): the new owner of every block of an nbx x nby grid, from the
@@ -84,11 +84,11 @@ PetscErrorCode assign_blocks(std::int64_t nbx, std::int64_t nby, int ranks, cons
     options[METIS_OPTION_NUMBERING] = 0;
     options[METIS_OPTION_SEED] = 1;
     if (nparts <= 8)
-      MetisCall(METIS_PartGraphRecursive(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr,
-                                         nullptr, &nparts, nullptr, nullptr, options, &objval, part.data()));
+      MetisCall(METIS_PartGraphRecursive(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
+                                         &nparts, nullptr, nullptr, options, &objval, part.data()));
     else
-      MetisCall(METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
-                                    &nparts, nullptr, nullptr, options, &objval, part.data()));
+      MetisCall(METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr, &nparts,
+                                    nullptr, nullptr, options, &objval, part.data()));
   }
   // METIS numbers its parts arbitrarily: renumber them so each new part goes to the
   // rank that already holds most of its particles, and a rebalance moves only the
@@ -164,14 +164,17 @@ PetscErrorCode Decomposition::partition(Particles &p) {
   const std::int64_t n_blocks = nbx_ * nby_;
   if (size_ > 1) {
     std::vector<idx_t> local(n_blocks, 0), weight(n_blocks, 0);
-    for (std::size_t i = 0; i < p.n_owned; ++i) local[block_of(p.x[i], p.y[i])] += static_cast<idx_t>(work_of(p.kind[i]));
-    PetscCallMPI(MPI_Allreduce(local.data(), weight.data(), static_cast<int>(n_blocks), sizeof(idx_t) == 8 ? MPI_INT64_T : MPI_INT32_T, MPI_SUM, comm_));
+    for (std::size_t i = 0; i < p.n_owned; ++i)
+      local[block_of(p.x[i], p.y[i])] += static_cast<idx_t>(work_of(p.kind[i]));
+    PetscCallMPI(MPI_Allreduce(local.data(), weight.data(), static_cast<int>(n_blocks),
+                               sizeof(idx_t) == 8 ? MPI_INT64_T : MPI_INT32_T, MPI_SUM, comm_));
     std::vector<int> owner(n_blocks, 0);
     // METIS runs on rank 0; the others must not wait in the broadcast for a rank that failed.
     const PetscErrorCode partitioned = rank_ == 0 ? assign_blocks(nbx_, nby_, size_, owner_, weight, owner) : 0;
     int failed = -1;
     PetscCall(first_failed_rank(comm_, partitioned, &failed));
-    PetscCheck(failed < 0, comm_, PETSC_ERR_LIB, "Partitioning the particles with METIS failed on rank %d (its message is above)", failed);
+    PetscCheck(failed < 0, comm_, PETSC_ERR_LIB,
+               "Partitioning the particles with METIS failed on rank %d (its message is above)", failed);
     PetscCallMPI(MPI_Bcast(owner.data(), static_cast<int>(n_blocks), MPI_INT, 0, comm_));
     owner_ = owner;
   }
@@ -205,11 +208,13 @@ PetscErrorCode Decomposition::exchange(const std::vector<std::vector<char>> &sen
     recv[k].resize(recv_size[k]);
     if (recv_size[k] > 0) {
       req.emplace_back();
-      PetscCallMPI(MPI_Irecv(recv[k].data(), static_cast<int>(recv_size[k]), MPI_BYTE, peers[k], 72, comm_, &req.back()));
+      PetscCallMPI(
+          MPI_Irecv(recv[k].data(), static_cast<int>(recv_size[k]), MPI_BYTE, peers[k], 72, comm_, &req.back()));
     }
     if (send_size[k] > 0) {
       req.emplace_back();
-      PetscCallMPI(MPI_Isend(send[k].data(), static_cast<int>(send_size[k]), MPI_BYTE, peers[k], 72, comm_, &req.back()));
+      PetscCallMPI(
+          MPI_Isend(send[k].data(), static_cast<int>(send_size[k]), MPI_BYTE, peers[k], 72, comm_, &req.back()));
     }
   }
   PetscCallMPI(MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE));
@@ -330,8 +335,9 @@ PetscErrorCode Decomposition::build_ghosts(Particles &p) {
     send[k].clear();
     send[k].reserve(ghost_send_[k].size() * sizeof(GhostRecord));
     for (const std::int32_t i : ghost_send_[k]) {
-      const GhostRecord rec{p.x[i], p.y[i], p.u[i], p.v[i], p.p[i], p.n[i], p.id[i],
-                            p.row[i], p.kind[i], p.free_surface[i], p.permeable[i]};
+      const GhostRecord rec{p.x[i],        p.y[i],  p.u[i],   p.v[i],    p.p[i],
+                            p.n[i],        p.id[i], p.row[i], p.kind[i], p.free_surface[i],
+                            p.permeable[i]};
       append_bytes(send[k], rec);
     }
   }
@@ -373,8 +379,14 @@ PetscErrorCode Decomposition::update_ghosts(Particles &p, unsigned fields) {
   for (std::size_t k = 0; k < n_peers; ++k) {
     send[k].clear();
     for (const std::int32_t i : ghost_send_[k]) {
-      if (fields & kGhostPosition) { append_bytes(send[k], p.x[i]); append_bytes(send[k], p.y[i]); }
-      if (fields & kGhostVelocity) { append_bytes(send[k], p.u[i]); append_bytes(send[k], p.v[i]); }
+      if (fields & kGhostPosition) {
+        append_bytes(send[k], p.x[i]);
+        append_bytes(send[k], p.y[i]);
+      }
+      if (fields & kGhostVelocity) {
+        append_bytes(send[k], p.u[i]);
+        append_bytes(send[k], p.v[i]);
+      }
       if (fields & kGhostPressure) append_bytes(send[k], p.p[i]);
       if (fields & kGhostNumberDensity) append_bytes(send[k], p.n[i]);
       if (fields & kGhostFreeSurface) append_bytes(send[k], p.free_surface[i]);
@@ -387,8 +399,14 @@ PetscErrorCode Decomposition::update_ghosts(Particles &p, unsigned fields) {
   for (std::size_t k = 0; k < n_peers; ++k) {
     const char *cursor = recv[k].data();
     for (std::int64_t m = 0; m < ghost_recv_count_[k]; ++m, ++at) {
-      if (fields & kGhostPosition) { p.x[at] = read_bytes<double>(cursor); p.y[at] = read_bytes<double>(cursor); }
-      if (fields & kGhostVelocity) { p.u[at] = read_bytes<double>(cursor); p.v[at] = read_bytes<double>(cursor); }
+      if (fields & kGhostPosition) {
+        p.x[at] = read_bytes<double>(cursor);
+        p.y[at] = read_bytes<double>(cursor);
+      }
+      if (fields & kGhostVelocity) {
+        p.u[at] = read_bytes<double>(cursor);
+        p.v[at] = read_bytes<double>(cursor);
+      }
       if (fields & kGhostPressure) p.p[at] = read_bytes<double>(cursor);
       if (fields & kGhostNumberDensity) p.n[at] = read_bytes<double>(cursor);
       if (fields & kGhostFreeSurface) p.free_surface[at] = read_bytes<std::uint8_t>(cursor);
@@ -452,8 +470,8 @@ PetscErrorCode Decomposition::rebalance_if_needed(Particles &p, PetscInt step, P
 PetscErrorCode Decomposition::restore(const std::vector<int> &owner, const MigrationStats &stats) {
   PetscFunctionBeginUser;
   PetscCheck(owner.size() == owner_.size(), PETSC_COMM_SELF, PETSC_ERR_ARG_SIZ,
-             "the saved decomposition has %zu blocks, this one %zu: the domain or -block_cells differ",
-             owner.size(), owner_.size());
+             "the saved decomposition has %zu blocks, this one %zu: the domain or -block_cells differ", owner.size(),
+             owner_.size());
   for (int o : owner)
     PetscCheck(o >= 0 && o < size_, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE,
                "the saved decomposition names rank %d, but there are %d", o, size_);

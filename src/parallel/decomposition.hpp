@@ -34,8 +34,8 @@ struct RebalanceRecord {
 };
 
 struct MigrationStats {
-  std::int64_t moved_global = 0;   // particles that changed rank in the last migrate()
-  double imbalance = 1.0;          // max over mean of the work, at the last check
+  std::int64_t moved_global = 0;  // particles that changed rank in the last migrate()
+  double imbalance = 1.0;         // max over mean of the work, at the last check
   PetscInt repartitions = 0;
   std::vector<RebalanceRecord> history;  // every repartition after the initial one
 };
@@ -99,8 +99,8 @@ class Decomposition {
   double halo_radius_ = 0.0;
   double block_size_ = 0.0;
   std::int64_t nbx_ = 1, nby_ = 1;
-  std::vector<int> owner_;             // block -> rank
-  std::vector<int> neighbors_;         // ranks owning a block touching one of ours
+  std::vector<int> owner_;                             // block -> rank
+  std::vector<int> neighbors_;                         // ranks owning a block touching one of ours
   std::vector<std::vector<std::int32_t>> ghost_send_;  // per neighbour: local indices sent
   std::vector<std::int64_t> ghost_recv_count_;         // per neighbour: ghosts received
   // Message buffers of the ghost exchanges, kept so that steps reuse their memory.

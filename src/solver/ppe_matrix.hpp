@@ -17,8 +17,8 @@
 namespace mpsflume {
 
 struct RowNumbering {
-  PetscInt n_rows = 0;         // rows owned by this rank
-  PetscInt offset = 0;         // first global row of this rank
+  PetscInt n_rows = 0;  // rows owned by this rank
+  PetscInt offset = 0;  // first global row of this rank
   PetscInt n_rows_global = 0;
 };
 
@@ -64,7 +64,6 @@ enum class PpeMatrixStorage { kAij, kHypre };
 // replaced. `buffers` may be null. Both storages hold the same entries.
 PetscErrorCode assemble_ppe(MPI_Comm comm, const Particles &p, const NeighborList &list, const MpsConstants &c,
                             const RowNumbering &rows, const PpeCoefficients &k, Mat *A, Vec *b,
-                            PpeAssemblyBuffers *buffers = nullptr,
-                            PpeMatrixStorage storage = PpeMatrixStorage::kAij);
+                            PpeAssemblyBuffers *buffers = nullptr, PpeMatrixStorage storage = PpeMatrixStorage::kAij);
 
 }  // namespace mpsflume

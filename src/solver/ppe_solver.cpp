@@ -77,9 +77,9 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
   PetscInt preset_choice = 0;
   PetscOptionsBegin(comm, nullptr, "Pressure Poisson solver", nullptr);
   PetscCall(options_int(PetscOptionsObject, "-ppe_pc_reuse_steps",
-                            "Steps over which one preconditioner set-up is reused (rebuilt on multiples of it and "
-                            "when the rows change; checkpoints wait for such a step) [-], 1 to 1000",
-                            nullptr, reuse_steps_, &reuse_steps_, nullptr));
+                        "Steps over which one preconditioner set-up is reused (rebuilt on multiples of it and "
+                        "when the rows change; checkpoints wait for such a step) [-], 1 to 1000",
+                        nullptr, reuse_steps_, &reuse_steps_, nullptr));
   PetscCall(PetscOptionsEList("-ppe_mat_type",
                               "Storage of the Poisson matrix: auto (hypre's own when -pc_type is hypre, else aij), "
                               "aij (PETSc's; hypre converts a copy), or hypre",
@@ -125,7 +125,8 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
   PetscCheck(storage_choice != 2 || pc_is_hypre, comm, PETSC_ERR_ARG_INCOMP,
              "Option -ppe_mat_type hypre needs -pc_type hypre: other preconditioners read PETSc's AIJ format "
              "(use -ppe_mat_type auto or aij)");
-  storage_ = (storage_choice == 2 || (storage_choice == 0 && pc_is_hypre)) ? PpeMatrixStorage::kHypre : PpeMatrixStorage::kAij;
+  storage_ =
+      (storage_choice == 2 || (storage_choice == 0 && pc_is_hypre)) ? PpeMatrixStorage::kHypre : PpeMatrixStorage::kAij;
   PetscFunctionReturn(0);
 }
 

@@ -31,8 +31,8 @@ class PpeSolver {
   // Collective. Assembles the system for the current state at `step` and decides
   // whether the next solve rebuilds the preconditioner (see reuse_steps()). pc_list holds
   // the pairs within pc_radius() (the shorter list, where one serves); null: `list`.
-  PetscErrorCode assemble(const Particles &p, const NeighborList &list, const MpsConstants &c,
-                          const PpeCoefficients &k, PetscInt step, const NeighborList *pc_list = nullptr);
+  PetscErrorCode assemble(const Particles &p, const NeighborList &list, const MpsConstants &c, const PpeCoefficients &k,
+                          PetscInt step, const NeighborList *pc_list = nullptr);
   // -ppe_pc_radius (units of d0), 0 when the preconditioner is built on the system itself.
   double pc_radius() const { return pc_radius_; }
   // Collective. Solves, starting from the pressures in p, and writes owned pressures
@@ -52,9 +52,7 @@ class PpeSolver {
   // Whether a checkpoint after `completed_steps` steps can be restarted bit for bit:
   // the next step rebuilds the preconditioner anyway (by the step count, or because the
   // last solve's iterations grew past -ppe_pc_rebuild_growth).
-  bool at_rebuild_step(PetscInt completed_steps) const {
-    return completed_steps % reuse_steps_ == 0 || rebuild_next_;
-  }
+  bool at_rebuild_step(PetscInt completed_steps) const { return completed_steps % reuse_steps_ == 0 || rebuild_next_; }
   // AMG set-ups done so far on this process.
   PetscInt setups() const { return setups_; }
   // Where the matrix is assembled (-ppe_mat_type): hypre's format when the

@@ -34,8 +34,8 @@ void compute_source_hs_ecs(std::size_t n_owned, const MpsConstants &c, const Ppe
   const double rate_scale = in.density / (n0 * in.dt);
   const double deviation_scale = in.density / (n0 * in.dt * in.dt);
   for (std::size_t i = 0; i < n_owned; ++i) {
-    const double deviation = in.n_start[i] - n0;       // n^k - n0
-    const double alpha = std::abs(deviation) / n0;     // relative density error now
+    const double deviation = in.n_start[i] - n0;                  // n^k - n0
+    const double alpha = std::abs(deviation) / n0;                // relative density error now
     const double beta = std::abs(in.dt * in.rate_start[i]) / n0;  // relative change over one step
     b[i] = rate_scale * in.rate_star[i] + alpha * rate_scale * in.rate_start[i] + beta * deviation_scale * deviation;
   }
@@ -43,10 +43,14 @@ void compute_source_hs_ecs(std::size_t n_owned, const MpsConstants &c, const Ppe
 
 PpeSourceFunction ppe_source_function(PpeSource form) {
   switch (form) {
-    case PpeSource::kMixed: return compute_source_mixed;
-    case PpeSource::kHs: return compute_source_hs;
-    case PpeSource::kHsEcs: return compute_source_hs_ecs;
-    case PpeSource::kStandard: break;
+    case PpeSource::kMixed:
+      return compute_source_mixed;
+    case PpeSource::kHs:
+      return compute_source_hs;
+    case PpeSource::kHsEcs:
+      return compute_source_hs_ecs;
+    case PpeSource::kStandard:
+      break;
   }
   return compute_source_standard;
 }

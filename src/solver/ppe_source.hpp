@@ -15,9 +15,9 @@ namespace mpsflume {
 // What a source reads, per owned particle. Which arrays a form needs is in PpeSourceNeeds;
 // the others may be null.
 struct PpeSourceInputs {
-  double density = 1000.0;   // rho (kg/m^3)
-  double dt = 1e-3;          // s
-  double relaxation = 1.0;   // gamma of the standard and mixed density terms
+  double density = 1000.0;             // rho (kg/m^3)
+  double dt = 1e-3;                    // s
+  double relaxation = 1.0;             // gamma of the standard and mixed density terms
   const double *n_star = nullptr;      // n*: number density at the predicted positions (p.n)
   const double *n_start = nullptr;     // n^k: number density at the start of the step
   const double *divergence = nullptr;  // <div u*> at re_density (mixed)

@@ -142,9 +142,8 @@ CnoidalWave make_cnoidal_wave(double H, double T, double h, double g) {
   w.C = std::sqrt(g * h) * (1.0 + 0.5 * eps * celerity_factor);
   if (!(w.C > 0.0)) {
     std::ostringstream msg;
-    msg << "cnoidal wave: celerity C = " << w.C << " m/s is not positive for H = " << H
-        << " m, T = " << T << " s, h = " << h
-        << " m (first-order cnoidal theory fails in deep water; use linear or Stokes theory)";
+    msg << "cnoidal wave: celerity C = " << w.C << " m/s is not positive for H = " << H << " m, T = " << T
+        << " s, h = " << h << " m (first-order cnoidal theory fails in deep water; use linear or Stokes theory)";
     throw std::invalid_argument(msg.str());
   }
   w.L = w.C * T;
@@ -159,7 +158,7 @@ CnoidalWave make_cnoidal_wave(double H, double T, double h, double g) {
   return w;
 }
 
-double eta(const CnoidalWave& w, double x, double t) {
+double eta(const CnoidalWave &w, double x, double t) {
   // cn^2 has period 2K and is even, so the phase is folded into [0, 1/2] wavelength before GSL
   // sees it. Besides keeping the argument small at late times, this keeps the evaluation away
   // from u = 2K: GSL rebuilds 1 - m from the rounded m, so its period differs slightly from
@@ -173,19 +172,18 @@ double eta(const CnoidalWave& w, double x, double t) {
   const int status = gsl_sf_elljac_e(u, w.m, &sn, &cn, &dn);
   if (status != GSL_SUCCESS) {
     std::ostringstream msg;
-    msg << "cnoidal wave: gsl_sf_elljac_e failed for m = " << w.m << " (" << gsl_strerror(status)
-        << ")";
+    msg << "cnoidal wave: gsl_sf_elljac_e failed for m = " << w.m << " (" << gsl_strerror(status) << ")";
     throw std::runtime_error(msg.str());
   }
   return w.eta_trough + w.H * cn * cn;
 }
 
-double velocity(const CnoidalWave& w, double x, double t) {
+double velocity(const CnoidalWave &w, double x, double t) {
   const double e = eta(w, x, t);
   return w.C * e / (w.h + e);
 }
 
-std::string validity_warning(const CnoidalWave& w) {
+std::string validity_warning(const CnoidalWave &w) {
   std::ostringstream msg;
   if (w.ursell < kMinCnoidalUrsell) {
     msg << "Ursell number H L^2/h^3 = " << w.ursell << " is below " << kMinCnoidalUrsell

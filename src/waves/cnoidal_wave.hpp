@@ -25,10 +25,10 @@ struct CnoidalWave {
   // 1 - m, kept on its own because long waves have m = 1 - 1e-10 or closer, where m itself
   // has lost most of the digits that K depends on.
   double m1 = 0.0;
-  double K = 0.0;  // complete elliptic integral of the first kind K(m)
-  double E = 0.0;  // complete elliptic integral of the second kind E(m)
-  double C = 0.0;  // celerity (m/s)
-  double L = 0.0;  // wavelength C T (m)
+  double K = 0.0;           // complete elliptic integral of the first kind K(m)
+  double E = 0.0;           // complete elliptic integral of the second kind E(m)
+  double C = 0.0;           // celerity (m/s)
+  double L = 0.0;           // wavelength C T (m)
   double eta_trough = 0.0;  // trough elevation relative to still water (m), negative
   double eta_crest = 0.0;   // crest elevation relative to still water (m)
   double ursell = 0.0;      // H L^2 / h^3
@@ -40,14 +40,14 @@ struct CnoidalWave {
 CnoidalWave make_cnoidal_wave(double H, double T, double h, double g);
 
 // Free-surface elevation above still water (m).
-double eta(const CnoidalWave& w, double x, double t);
+double eta(const CnoidalWave &w, double x, double t);
 // Depth-uniform horizontal velocity C eta / (h + eta) (m/s): the value that makes the volume
 // flux (h + eta) u equal to the flux C eta of a permanent-form wave, i.e. what a piston must do.
-double velocity(const CnoidalWave& w, double x, double t);
+double velocity(const CnoidalWave &w, double x, double t);
 
 // Empty when the wave is inside the usual range of cnoidal theory; otherwise a sentence for the
 // caller to print (Ursell number below 26, or H/h above the 0.78 breaking limit).
-std::string validity_warning(const CnoidalWave& w);
+std::string validity_warning(const CnoidalWave &w);
 
 // Linear-dispersion wavelength 2 pi / k with omega^2 = g k tanh(k h) (m).
 double linear_wavelength(double T, double h, double g);

@@ -28,16 +28,18 @@ double simpson_shape(double a, double b, double gamma, int n) {
 
 }  // namespace
 
-WaveSpectrum parse_wave_spectrum(const std::string& name) {
+WaveSpectrum parse_wave_spectrum(const std::string &name) {
   if (name == "jonswap") return WaveSpectrum::kJonswap;
   if (name == "pm") return WaveSpectrum::kPiersonMoskowitz;
   throw std::invalid_argument("wave spectrum must be \"jonswap\" or \"pm\", got \"" + name + "\"");
 }
 
-const char* to_string(WaveSpectrum spectrum) {
+const char *to_string(WaveSpectrum spectrum) {
   switch (spectrum) {
-    case WaveSpectrum::kJonswap: return "jonswap";
-    case WaveSpectrum::kPiersonMoskowitz: return "pm";
+    case WaveSpectrum::kJonswap:
+      return "jonswap";
+    case WaveSpectrum::kPiersonMoskowitz:
+      return "pm";
   }
   return "unknown";
 }
@@ -65,7 +67,7 @@ double piston_transfer(double kh) {
   return 4.0 * s * s / (std::sinh(2.0 * kh) + 2.0 * kh);
 }
 
-IrregularWave::IrregularWave(const IrregularWaveSpec& spec, double h, double g) : spec_(spec), h_(h) {
+IrregularWave::IrregularWave(const IrregularWaveSpec &spec, double h, double g) : spec_(spec), h_(h) {
   require_positive(spec.hm0, "significant wave height Hm0");
   require_positive(spec.tp, "peak period Tp");
   require_positive(h, "water depth h");
@@ -103,7 +105,7 @@ IrregularWave::IrregularWave(const IrregularWaveSpec& spec, double h, double g) 
   components_.resize(static_cast<std::size_t>(n));
   double shape_sum = 0.0;
   for (int i = 0; i < n; ++i) {
-    WaveComponent& c = components_[static_cast<std::size_t>(i)];
+    WaveComponent &c = components_[static_cast<std::size_t>(i)];
     c.f = kBandLow * fp + (i + 0.5) * df_;
     c.omega = 2.0 * kPi * c.f;
     c.k = linear_wavenumber(c.omega, h, g);
@@ -116,7 +118,7 @@ IrregularWave::IrregularWave(const IrregularWaveSpec& spec, double h, double g) 
   // uniform double in [0, 1) exactly, the same on every platform.
   std::mt19937_64 rng(spec.seed);
   double stroke_variance = 0.0;
-  for (WaveComponent& c : components_) {
+  for (WaveComponent &c : components_) {
     c.amplitude = std::sqrt(2.0 * spectral_density(c.f) * df_);
     c.stroke = c.amplitude / c.transfer;
     c.phase = 2.0 * kPi * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
@@ -134,13 +136,13 @@ double IrregularWave::ramp(double t) const {
 
 double IrregularWave::unramped(double t) const {
   double s = 0.0;
-  for (const WaveComponent& c : components_) s += c.stroke * std::sin(c.omega * t + c.phase);
+  for (const WaveComponent &c : components_) s += c.stroke * std::sin(c.omega * t + c.phase);
   return s;
 }
 
 double IrregularWave::unramped_rate(double t) const {
   double s = 0.0;
-  for (const WaveComponent& c : components_) s += c.stroke * c.omega * std::cos(c.omega * t + c.phase);
+  for (const WaveComponent &c : components_) s += c.stroke * c.omega * std::cos(c.omega * t + c.phase);
   return s;
 }
 
@@ -159,7 +161,7 @@ double IrregularWave::velocity(double t) const {
 
 double IrregularWave::elevation(double x, double t) const {
   double eta = 0.0;
-  for (const WaveComponent& c : components_) eta += c.amplitude * std::cos(c.omega * t + c.phase - c.k * x);
+  for (const WaveComponent &c : components_) eta += c.amplitude * std::cos(c.omega * t + c.phase - c.k * x);
   return eta;
 }
 
@@ -171,8 +173,8 @@ std::pair<double, double> IrregularWave::displacement_bounds(double t_end) const
   const double steps = std::floor(t_end / dt);
   if (!(steps < kMaxBoundSamples)) {
     std::ostringstream msg;
-    msg << "irregular wavemaker: t_end = " << t_end << " s needs more than " << kMaxBoundSamples
-        << " samples of " << dt << " s to bound the paddle";
+    msg << "irregular wavemaker: t_end = " << t_end << " s needs more than " << kMaxBoundSamples << " samples of " << dt
+        << " s to bound the paddle";
     throw std::invalid_argument(msg.str());
   }
   const auto n_last = static_cast<long>(steps);

@@ -39,8 +39,8 @@ namespace mpsflume {
 enum class WaveSpectrum { kJonswap, kPiersonMoskowitz };
 
 // "jonswap" or "pm"; throws std::invalid_argument for anything else.
-WaveSpectrum parse_wave_spectrum(const std::string& name);
-const char* to_string(WaveSpectrum spectrum);
+WaveSpectrum parse_wave_spectrum(const std::string &name);
+const char *to_string(WaveSpectrum spectrum);
 
 // Band of the components in units of fp. The low end drops a share ~1e-9 of m0; the high end
 // drops the tail above 3 fp, 1.5 % of m0 for PM, 1.0 % for JONSWAP gamma = 3.3 and 0.7 % for
@@ -51,12 +51,12 @@ constexpr double kBandHigh = 3.0;
 
 struct IrregularWaveSpec {
   WaveSpectrum spectrum = WaveSpectrum::kJonswap;
-  double hm0 = 0.0;          // target spectral significant height 4 sqrt(m0) (m)
-  double tp = 0.0;           // peak period (s)
-  double gamma = 3.3;        // JONSWAP peak enhancement (ignored for PM)
-  std::uint64_t seed = 0;    // phases
-  int components = 1000;     // N
-  double ramp_periods = 1.0; // smooth start, in units of Tp
+  double hm0 = 0.0;           // target spectral significant height 4 sqrt(m0) (m)
+  double tp = 0.0;            // peak period (s)
+  double gamma = 3.3;         // JONSWAP peak enhancement (ignored for PM)
+  std::uint64_t seed = 0;     // phases
+  int components = 1000;      // N
+  double ramp_periods = 1.0;  // smooth start, in units of Tp
 };
 
 struct WaveComponent {
@@ -82,15 +82,15 @@ double piston_transfer(double kh);
 class IrregularWave {
  public:
   // Throws std::invalid_argument naming the quantity for inputs out of range.
-  IrregularWave(const IrregularWaveSpec& spec, double h, double g);
+  IrregularWave(const IrregularWaveSpec &spec, double h, double g);
 
-  const IrregularWaveSpec& spec() const { return spec_; }
+  const IrregularWaveSpec &spec() const { return spec_; }
   double depth() const { return h_; }
   double fp() const { return 1.0 / spec_.tp; }
   double df() const { return df_; }
   // k at the peak frequency times the depth.
   double kp_h() const { return kp_h_; }
-  const std::vector<WaveComponent>& components() const { return components_; }
+  const std::vector<WaveComponent> &components() const { return components_; }
 
   // Target density S(f) (m^2/Hz): the shape times the constant that puts Hm0 on the discrete
   // components; 0 outside the band is not applied (the curve continues past it).

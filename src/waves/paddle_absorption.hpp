@@ -28,12 +28,12 @@ namespace mpsflume {
 enum class PaddleAbsorption { kNone, kLinear };
 
 struct PaddleAbsorptionParams {
-  std::string mode = "none";   // none, linear
-  double filter_time = 0.03;   // tau_f (s)
-  double mean_time = 3.0;      // tau_m (s)
-  double drift_time = 10.0;    // tau_d (s)
-  double gauge_offset = 2.0;   // distance of the elevation gauge in front of the paddle face (d0)
-  double gain = 1.0;           // G, factor on the correction velocity (-)
+  std::string mode = "none";  // none, linear
+  double filter_time = 0.03;  // tau_f (s)
+  double mean_time = 3.0;     // tau_m (s)
+  double drift_time = 10.0;   // tau_d (s)
+  double gauge_offset = 2.0;  // distance of the elevation gauge in front of the paddle face (d0)
+  double gain = 1.0;          // G, factor on the correction velocity (-)
 };
 
 // Collective. Reads -paddle_absorption and its -paddle_absorption_* keys, range-checked.

@@ -29,7 +29,7 @@ void check_ramp_periods(double ramp_periods) {
 }
 
 template <class F>
-double rk4(const F& f, double t0, double X0, double dt) {
+double rk4(const F &f, double t0, double X0, double dt) {
   const double k1 = f(t0, X0);
   const double k2 = f(t0 + 0.5 * dt, X0 + 0.5 * dt * k1);
   const double k3 = f(t0 + 0.5 * dt, X0 + 0.5 * dt * k2);
@@ -39,7 +39,7 @@ double rk4(const F& f, double t0, double X0, double dt) {
 
 }  // namespace
 
-WaveTheory parse_wave_theory(const std::string& name) {
+WaveTheory parse_wave_theory(const std::string &name) {
   if (name == "none") return WaveTheory::kNone;
   if (name == "cnoidal") return WaveTheory::kCnoidal;
   if (name == "solitary") return WaveTheory::kSolitary;
@@ -49,19 +49,24 @@ WaveTheory parse_wave_theory(const std::string& name) {
       "wave theory must be \"none\", \"cnoidal\", \"solitary\", \"irregular\" or \"regular\", got \"" + name + "\"");
 }
 
-const char* to_string(WaveTheory theory) {
+const char *to_string(WaveTheory theory) {
   switch (theory) {
-    case WaveTheory::kNone: return "none";
-    case WaveTheory::kCnoidal: return "cnoidal";
-    case WaveTheory::kSolitary: return "solitary";
-    case WaveTheory::kIrregular: return "irregular";
-    case WaveTheory::kRegular: return "regular";
+    case WaveTheory::kNone:
+      return "none";
+    case WaveTheory::kCnoidal:
+      return "cnoidal";
+    case WaveTheory::kSolitary:
+      return "solitary";
+    case WaveTheory::kIrregular:
+      return "irregular";
+    case WaveTheory::kRegular:
+      return "regular";
   }
   return "unknown";
 }
 
-PistonWavemaker::PistonWavemaker(WaveTheory theory, double H, double T, double h, double g,
-                                 double ramp_periods, int substeps_per_period)
+PistonWavemaker::PistonWavemaker(WaveTheory theory, double H, double T, double h, double g, double ramp_periods,
+                                 int substeps_per_period)
     : theory_(theory) {
   if (theory == WaveTheory::kNone) return;
   if (theory == WaveTheory::kSolitary) {
@@ -90,7 +95,7 @@ PistonWavemaker::PistonWavemaker(WaveTheory theory, double H, double T, double h
   nodes_.assign(1, 0.0);
 
   // Both diagnostics use the unramped motion: the ramp only adds a one-off offset at the start.
-  const CnoidalWave& w = *cnoidal_;
+  const CnoidalWave &w = *cnoidal_;
   const auto unramped = [&w](double t, double X) { return mpsflume::velocity(w, X, t); };
   double X = 0.0;
   const long n_steps = static_cast<long>(kDriftPeriods) * substeps_per_period;
@@ -108,16 +113,16 @@ PistonWavemaker::PistonWavemaker(WaveTheory theory, double H, double T, double h
   stroke_estimate_ = w.L / w.h * forward / substeps_per_period;
 }
 
-PistonWavemaker::PistonWavemaker(const IrregularWaveSpec& spec, double h, double g)
+PistonWavemaker::PistonWavemaker(const IrregularWaveSpec &spec, double h, double g)
     : theory_(WaveTheory::kIrregular), irregular_(IrregularWave(spec, h, g)) {
   stroke_estimate_ = irregular_->significant_stroke();
 }
 
-PistonWavemaker::PistonWavemaker(const RegularWave& wave, double ramp_periods) : theory_(WaveTheory::kRegular) {
+PistonWavemaker::PistonWavemaker(const RegularWave &wave, double ramp_periods) : theory_(WaveTheory::kRegular) {
   set_up_regular(make_regular_wave(wave.H, wave.T, wave.h, wave.g, wave.order), ramp_periods);
 }
 
-void PistonWavemaker::set_up_regular(const RegularWave& wave, double ramp_periods) {
+void PistonWavemaker::set_up_regular(const RegularWave &wave, double ramp_periods) {
   check_ramp_periods(ramp_periods);
   regular_ = wave;
   ramp_time_ = ramp_periods * wave.T;
@@ -158,24 +163,31 @@ void PistonWavemaker::set_paddle_gain(double gain) {
   gain_ = gain;
 }
 
-double PistonWavemaker::position(double t) { return gain_ * theory_position(t); }
+double PistonWavemaker::position(double t) {
+  return gain_ * theory_position(t);
+}
 
 double PistonWavemaker::theory_position(double t) {
   // A NaN time would otherwise read as "before the start" and silently park the paddle.
   if (std::isnan(t)) throw std::invalid_argument("wavemaker: time is NaN");
   switch (theory_) {
-    case WaveTheory::kNone: return 0.0;
-    case WaveTheory::kSolitary: return paddle_position(*solitary_, t);
-    case WaveTheory::kIrregular: return irregular_->position(t);
-    case WaveTheory::kRegular: return paddle_position(*regular_, t, ramp_time_);
-    case WaveTheory::kCnoidal: break;
+    case WaveTheory::kNone:
+      return 0.0;
+    case WaveTheory::kSolitary:
+      return paddle_position(*solitary_, t);
+    case WaveTheory::kIrregular:
+      return irregular_->position(t);
+    case WaveTheory::kRegular:
+      return paddle_position(*regular_, t, ramp_time_);
+    case WaveTheory::kCnoidal:
+      break;
   }
   if (!(t > 0.0)) return 0.0;
   const double steps = std::floor(t / dt_);
   if (!(steps < kMaxNodes)) {
     std::ostringstream msg;
-    msg << "wavemaker: t = " << t << " s is beyond the " << kMaxNodes << " substeps of "
-        << dt_ << " s the paddle history is allowed to store";
+    msg << "wavemaker: t = " << t << " s is beyond the " << kMaxNodes << " substeps of " << dt_
+        << " s the paddle history is allowed to store";
     throw std::invalid_argument(msg.str());
   }
   const auto n = static_cast<std::size_t>(steps);
@@ -189,11 +201,16 @@ double PistonWavemaker::theory_position(double t) {
 double PistonWavemaker::velocity(double t) {
   if (std::isnan(t)) throw std::invalid_argument("wavemaker: time is NaN");
   switch (theory_) {
-    case WaveTheory::kNone: return 0.0;
-    case WaveTheory::kSolitary: return gain_ * paddle_velocity(*solitary_, t);
-    case WaveTheory::kIrregular: return gain_ * irregular_->velocity(t);
-    case WaveTheory::kRegular: return gain_ * paddle_velocity(*regular_, t, ramp_time_);
-    case WaveTheory::kCnoidal: break;
+    case WaveTheory::kNone:
+      return 0.0;
+    case WaveTheory::kSolitary:
+      return gain_ * paddle_velocity(*solitary_, t);
+    case WaveTheory::kIrregular:
+      return gain_ * irregular_->velocity(t);
+    case WaveTheory::kRegular:
+      return gain_ * paddle_velocity(*regular_, t, ramp_time_);
+    case WaveTheory::kCnoidal:
+      break;
   }
   if (t < 0.0) return 0.0;
   // The theory's law at the theory's position, scaled: the calibrated paddle keeps its phase.
@@ -203,13 +220,17 @@ double PistonWavemaker::velocity(double t) {
 double PistonWavemaker::target_elevation(double t, double dx) {
   if (std::isnan(t)) throw std::invalid_argument("wavemaker: time is NaN");
   switch (theory_) {
-    case WaveTheory::kNone: return 0.0;
-    case WaveTheory::kSolitary: return gain_ * eta(*solitary_, position(t) + dx, t);
-    case WaveTheory::kCnoidal: return t > 0.0 ? gain_ * ramp(t) * eta(*cnoidal_, position(t) + dx, t) : 0.0;
+    case WaveTheory::kNone:
+      return 0.0;
+    case WaveTheory::kSolitary:
+      return gain_ * eta(*solitary_, position(t) + dx, t);
+    case WaveTheory::kCnoidal:
+      return t > 0.0 ? gain_ * ramp(t) * eta(*cnoidal_, position(t) + dx, t) : 0.0;
     // The linear sea past the evanescent near field, ramped as the paddle's stroke is.
     case WaveTheory::kIrregular:
       return t > 0.0 ? gain_ * irregular_->ramp(t) * irregular_->elevation(position(t) + dx, t) : 0.0;
-    case WaveTheory::kRegular: return gain_ * ramped_eta(*regular_, position(t) + dx, t, ramp_time_);
+    case WaveTheory::kRegular:
+      return gain_ * ramped_eta(*regular_, position(t) + dx, t, ramp_time_);
   }
   return 0.0;
 }
@@ -239,7 +260,7 @@ std::pair<double, double> PistonWavemaker::displacement_bounds(double t_end) {
 }
 
 std::pair<double, double> PistonWavemaker::regular_bounds(double t_end) const {
-  const RegularWave& w = *regular_;
+  const RegularWave &w = *regular_;
   // Once the ramp is over, one more period passes through every steady extreme; later periods
   // repeat it exactly.
   const double t_steady = ramp_time_ + w.T;

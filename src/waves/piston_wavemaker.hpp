@@ -33,8 +33,8 @@ enum class WaveTheory { kNone, kCnoidal, kSolitary, kIrregular, kRegular };
 
 // "none", "cnoidal", "solitary", "irregular" or "regular"; throws std::invalid_argument for
 // anything else.
-WaveTheory parse_wave_theory(const std::string& name);
-const char* to_string(WaveTheory theory);
+WaveTheory parse_wave_theory(const std::string &name);
+const char *to_string(WaveTheory theory);
 
 class PistonWavemaker {
  public:
@@ -43,13 +43,13 @@ class PistonWavemaker {
   // kNone ignores every argument. kRegular here is of order kDefaultRegularOrder; the
   // constructor below takes any order. Throws std::invalid_argument for inputs the chosen
   // theory cannot use.
-  PistonWavemaker(WaveTheory theory, double H, double T, double h, double g,
-                  double ramp_periods = 0.0, int substeps_per_period = 2000);
+  PistonWavemaker(WaveTheory theory, double H, double T, double h, double g, double ramp_periods = 0.0,
+                  int substeps_per_period = 2000);
   // Irregular sea (kIrregular): the closed-form motion of IrregularWave at depth h.
-  PistonWavemaker(const IrregularWaveSpec& spec, double h, double g);
+  PistonWavemaker(const IrregularWaveSpec &spec, double h, double g);
   // Regular wave (kRegular) of the wave's order, rebuilt from its H, T, h, g and order by
   // make_regular_wave so that the stored wave is consistent; ramped over ramp_periods periods.
-  PistonWavemaker(const RegularWave& wave, double ramp_periods);
+  PistonWavemaker(const RegularWave &wave, double ramp_periods);
 
   WaveTheory theory() const { return theory_; }
 
@@ -102,10 +102,10 @@ class PistonWavemaker {
   // Fixed RK4 substep (s); 0 unless cnoidal.
   double substep() const { return dt_; }
 
-  const CnoidalWave* cnoidal_wave() const { return cnoidal_ ? &*cnoidal_ : nullptr; }
-  const SolitaryWave* solitary_wave() const { return solitary_ ? &*solitary_ : nullptr; }
-  const IrregularWave* irregular_wave() const { return irregular_ ? &*irregular_ : nullptr; }
-  const RegularWave* regular_wave() const { return regular_ ? &*regular_ : nullptr; }
+  const CnoidalWave *cnoidal_wave() const { return cnoidal_ ? &*cnoidal_ : nullptr; }
+  const SolitaryWave *solitary_wave() const { return solitary_ ? &*solitary_ : nullptr; }
+  const IrregularWave *irregular_wave() const { return irregular_ ? &*irregular_ : nullptr; }
+  const RegularWave *regular_wave() const { return regular_ ? &*regular_ : nullptr; }
 
  private:
   double theory_position(double t);
@@ -113,7 +113,7 @@ class PistonWavemaker {
   double rhs(double t, double X) const;
   double rk4_step(double t0, double X0, double dt) const;
   void extend_to(std::size_t n);
-  void set_up_regular(const RegularWave& wave, double ramp_periods);
+  void set_up_regular(const RegularWave &wave, double ramp_periods);
   std::pair<double, double> regular_bounds(double t_end) const;
 
   WaveTheory theory_ = WaveTheory::kNone;

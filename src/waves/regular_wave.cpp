@@ -34,7 +34,9 @@ Ramp ramp_at(double t, double ramp_time) {
 
 // 2 pi times the fractional part of s: the argument of the trigonometric functions stays in
 // [0, 2 pi) however long the run, so late times keep the digits of early ones.
-double folded_angle(double s) { return 2.0 * kPi * (s - std::floor(s)); }
+double folded_angle(double s) {
+  return 2.0 * kPi * (s - std::floor(s));
+}
 
 }  // namespace
 
@@ -82,38 +84,40 @@ RegularWave make_regular_wave(double H, double T, double h, double g, int order)
   return w;
 }
 
-double second_harmonic_ratio(const RegularWave& w) { return w.k * w.H / 8.0 * bound_factor(w.kh); }
+double second_harmonic_ratio(const RegularWave &w) {
+  return w.k * w.H / 8.0 * bound_factor(w.kh);
+}
 
-double eta(const RegularWave& w, double x, double t) {
+double eta(const RegularWave &w, double x, double t) {
   const double theta = folded_angle(x / w.L - t / w.T);
   return 0.5 * w.H * std::cos(theta) + w.a2 * std::cos(2.0 * theta);
 }
 
-double ramped_eta(const RegularWave& w, double x, double t, double ramp_time) {
+double ramped_eta(const RegularWave &w, double x, double t, double ramp_time) {
   if (!(t > 0.0)) return 0.0;
   const double r = ramp_at(t, ramp_time).r;
   const double theta = folded_angle(x / w.L - t / w.T);
   return r * 0.5 * w.H * std::cos(theta) + r * r * w.a2 * std::cos(2.0 * theta);
 }
 
-double paddle_position(const RegularWave& w, double t, double ramp_time) {
+double paddle_position(const RegularWave &w, double t, double ramp_time) {
   if (!(t > 0.0)) return 0.0;
   const double r = ramp_at(t, ramp_time).r;
   const double phi = folded_angle(t / w.T);
   return r * 0.5 * w.stroke * std::sin(phi) + r * r * w.paddle_second * std::sin(2.0 * phi);
 }
 
-double paddle_velocity(const RegularWave& w, double t, double ramp_time) {
+double paddle_velocity(const RegularWave &w, double t, double ramp_time) {
   if (t < 0.0) return 0.0;
   const Ramp rp = ramp_at(t, ramp_time);
   const double phi = folded_angle(t / w.T);
   const double a = 0.5 * w.stroke;
   const double b = w.paddle_second;
-  return rp.dr * a * std::sin(phi) + rp.r * a * w.omega * std::cos(phi) +
-         2.0 * rp.r * rp.dr * b * std::sin(2.0 * phi) + rp.r * rp.r * 2.0 * w.omega * b * std::cos(2.0 * phi);
+  return rp.dr * a * std::sin(phi) + rp.r * a * w.omega * std::cos(phi) + 2.0 * rp.r * rp.dr * b * std::sin(2.0 * phi) +
+         rp.r * rp.r * 2.0 * w.omega * b * std::cos(2.0 * phi);
 }
 
-std::pair<double, double> paddle_extremes(const RegularWave& w) {
+std::pair<double, double> paddle_extremes(const RegularWave &w) {
   // X(phi) = A sin phi + B sin 2 phi; X' = 0 is 4 B c^2 + A c - 2 B = 0 in c = cos phi, and at
   // a root X = sin phi (A + 2 B c) with either sign of sin phi. The root near 0 is taken in the
   // form without cancellation for small B; the other one (product of the roots -1/2) is
@@ -131,7 +135,7 @@ std::pair<double, double> paddle_extremes(const RegularWave& w) {
   return {-top, top};
 }
 
-std::string validity_warning(const RegularWave& w) {
+std::string validity_warning(const RegularWave &w) {
   std::ostringstream msg;
   if (w.ursell > kMadsenMaxUrsell) {
     msg << "Ursell number H L^2/h^3 = " << w.ursell << " is above 8 pi^2/3 = " << kMadsenMaxUrsell << ": "

@@ -72,21 +72,21 @@ constexpr double kMaxSecondHarmonicRatio = 0.25;
 
 struct RegularWave {
   int order = kDefaultRegularOrder;  // 1: Airy, 2: second-order Stokes with Madsen's paddle
-  double H = 0.0;  // wave height (m)
-  double T = 0.0;  // period (s)
-  double h = 0.0;  // still-water depth at the paddle (m)
-  double g = 0.0;  // gravity (m/s^2)
-  double omega = 0.0;  // 2 pi / T (rad/s)
-  double k = 0.0;      // wavenumber (rad/m)
+  double H = 0.0;                    // wave height (m)
+  double T = 0.0;                    // period (s)
+  double h = 0.0;                    // still-water depth at the paddle (m)
+  double g = 0.0;                    // gravity (m/s^2)
+  double omega = 0.0;                // 2 pi / T (rad/s)
+  double k = 0.0;                    // wavenumber (rad/m)
   double kh = 0.0;
-  double L = 0.0;  // wavelength 2 pi / k (m)
-  double C = 0.0;  // celerity omega / k (m/s)
-  double transfer = 0.0;  // piston transfer function H/S (Biesel)
-  double stroke = 0.0;    // first-order stroke S = H / transfer (m)
-  double a2 = 0.0;        // second-harmonic amplitude of eta (m); 0 for order 1
-  double paddle_second = 0.0;  // X2, amplitude of the sin(2 omega t) paddle term (m); 0 for order 1
-  double ursell = 0.0;         // H L^2 / h^3
-  double steepness = 0.0;      // H / L
+  double L = 0.0;                   // wavelength 2 pi / k (m)
+  double C = 0.0;                   // celerity omega / k (m/s)
+  double transfer = 0.0;            // piston transfer function H/S (Biesel)
+  double stroke = 0.0;              // first-order stroke S = H / transfer (m)
+  double a2 = 0.0;                  // second-harmonic amplitude of eta (m); 0 for order 1
+  double paddle_second = 0.0;       // X2, amplitude of the sin(2 omega t) paddle term (m); 0 for order 1
+  double ursell = 0.0;              // H L^2 / h^3
+  double steepness = 0.0;           // H / L
   double breaking_steepness = 0.0;  // Miche limit 0.142 tanh(kh)
 };
 
@@ -97,24 +97,24 @@ RegularWave make_regular_wave(double H, double T, double h, double g, int order 
 
 // Bound second-harmonic ratio a2 / (H/2) of second-order Stokes theory for this wave, whatever
 // its order (the measure of how nonlinear it is).
-double second_harmonic_ratio(const RegularWave& w);
+double second_harmonic_ratio(const RegularWave &w);
 
 // Unramped surface elevation above still water (m).
-double eta(const RegularWave& w, double x, double t);
+double eta(const RegularWave &w, double x, double t);
 // The elevation the ramped paddle aims at: r(t) times the first harmonic plus r(t)^2 times the
 // second, 0 for t <= 0.
-double ramped_eta(const RegularWave& w, double x, double t, double ramp_time);
+double ramped_eta(const RegularWave &w, double x, double t, double ramp_time);
 
 // Paddle displacement from rest (m), 0 for t <= 0, and its exact derivative (m/s), 0 for t < 0.
-double paddle_position(const RegularWave& w, double t, double ramp_time);
-double paddle_velocity(const RegularWave& w, double t, double ramp_time);
+double paddle_position(const RegularWave &w, double t, double ramp_time);
+double paddle_velocity(const RegularWave &w, double t, double ramp_time);
 
 // Smallest and largest X of the steady motion (m), exact (the roots of X' = 0 in cos omega t).
 // X is odd in t, so the two are opposite; for order 1 they are -S/2 and S/2.
-std::pair<double, double> paddle_extremes(const RegularWave& w);
+std::pair<double, double> paddle_extremes(const RegularWave &w);
 
 // Empty, or a sentence for the caller to print: Ursell number above Madsen's limit (Stokes
 // theory poor, cnoidal recommended) and, for order 2, a2 / (H/2) above 1/4.
-std::string validity_warning(const RegularWave& w);
+std::string validity_warning(const RegularWave &w);
 
 }  // namespace mpsflume

@@ -37,11 +37,11 @@ SolitaryWave make_solitary_wave(double H, double h, double g) {
   return w;
 }
 
-double eta(const SolitaryWave& w, double x, double t) {
+double eta(const SolitaryWave &w, double x, double t) {
   return w.H * sech2(w.k / w.h * (x - w.c * t + w.lambda));
 }
 
-double paddle_position(const SolitaryWave& w, double t) {
+double paddle_position(const SolitaryWave &w, double t) {
   if (!(t > 0.0)) return 0.0;
   const double a = w.k / w.h;
   const double offset = std::tanh(a * w.lambda);
@@ -64,22 +64,24 @@ double paddle_position(const SolitaryWave& w, double t) {
   throw std::runtime_error(msg.str());
 }
 
-double paddle_velocity(const SolitaryWave& w, double t) {
+double paddle_velocity(const SolitaryWave &w, double t) {
   if (t < 0.0) return 0.0;
   const double X = paddle_position(w, t);
   const double e = eta(w, X, t);
   return w.c * e / (w.h + e);
 }
 
-double stroke(const SolitaryWave& w) { return 2.0 * w.H / w.k; }
+double stroke(const SolitaryWave &w) {
+  return 2.0 * w.H / w.k;
+}
 
-double duration(const SolitaryWave& w) {
+double duration(const SolitaryWave &w) {
   // chi runs from -k lambda / h at t = 0 to +k lambda / h once c t = 2 lambda + X; the paddle
   // has then advanced by (almost) the full stroke, hence the S / c beyond 2 lambda / c.
   return (2.0 * w.lambda + stroke(w)) / w.c;
 }
 
-std::string validity_warning(const SolitaryWave& w) {
+std::string validity_warning(const SolitaryWave &w) {
   const double ratio = w.H / w.h;
   if (!(ratio > kBreakingRatio)) return {};
   std::ostringstream msg;

@@ -24,20 +24,20 @@ struct SolitaryWave {
 SolitaryWave make_solitary_wave(double H, double h, double g);
 
 // Free-surface elevation above still water (m).
-double eta(const SolitaryWave& w, double x, double t);
+double eta(const SolitaryWave &w, double x, double t);
 
 // Paddle displacement from its rest position (m); 0 for t <= 0.
-double paddle_position(const SolitaryWave& w, double t);
+double paddle_position(const SolitaryWave &w, double t);
 // dX/dt = c eta / (h + eta) evaluated at the paddle (m/s); 0 for t < 0.
-double paddle_velocity(const SolitaryWave& w, double t);
+double paddle_velocity(const SolitaryWave &w, double t);
 
 // Ideal total stroke 2 H / k = sqrt(16 H h / 3) (m). The generated motion covers all but
 // 0.2 % of it (0.1 % of the ideal motion is cut off before t = 0 and after duration()).
-double stroke(const SolitaryWave& w);
+double stroke(const SolitaryWave &w);
 // Time after which the remaining motion is below 0.1 % of the stroke (s).
-double duration(const SolitaryWave& w);
+double duration(const SolitaryWave &w);
 
 // Empty, or a sentence for the caller to print when H/h exceeds the 0.78 breaking limit.
-std::string validity_warning(const SolitaryWave& w);
+std::string validity_warning(const SolitaryWave &w);
 
 }  // namespace mpsflume

@@ -8,7 +8,7 @@
 
 namespace mpsflume {
 
-inline void require_positive(double value, const char* what) {
+inline void require_positive(double value, const char *what) {
   if (!(value > 0.0) || !std::isfinite(value)) {
     std::ostringstream msg;
     msg << what << " must be positive and finite, got " << value;

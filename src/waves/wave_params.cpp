@@ -42,27 +42,58 @@ PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
   PetscCall(refuse_unlisted(comm, "-wave_type", types, n_types));
   PetscCall(refuse_unlisted(comm, "-wave_spectrum", spectra, 2));
   PetscOptionsBegin(comm, nullptr, "Waves (flume case)", nullptr);
-  PetscCall(PetscOptionsEList("-wave_type", "Piston wavemaker theory: none, cnoidal, solitary, irregular (a random sea from -wave_spectrum) or regular (Airy or second-order Stokes, -wave_order)", nullptr, types, n_types, types[which], &which, nullptr));
-  PetscCall(PetscOptionsReal("-wave_height", "Local wave height at the wavemaker depth [m], >= 0 (0: from -wave_height_offshore)", nullptr, p.height, &p.height, nullptr));
-  PetscCall(PetscOptionsReal("-wave_height_offshore", "Offshore (deep-water) wave height H0, shoaled to the wavemaker depth by linear theory [m], >= 0", nullptr, p.height_offshore, &p.height_offshore, nullptr));
-  PetscCall(PetscOptionsReal("-wave_period", "Wave period (cnoidal, regular) [s], > 0", nullptr, p.period, &p.period, nullptr));
-  PetscCall(options_int(PetscOptionsObject, "-wave_order", "Order of -wave_type regular: 1 (Airy wave, sinusoidal piston) or 2 (second-order Stokes wave, piston with Madsen's second-order correction) [-]", nullptr, p.order, &p.order, nullptr));
-  PetscCall(PetscOptionsReal("-wave_ramp_periods", "Smooth start of the paddle over this many periods (irregular: peak periods) [-], 0 to 10", nullptr, p.ramp_periods, &p.ramp_periods, nullptr));
-  PetscCall(PetscOptionsBool("-wave_allow_breaking", "Allow a wave height above the breaking limit 0.78 h at the wavemaker", nullptr, allow, &allow, nullptr));
-  PetscCall(PetscOptionsEList("-wave_spectrum", "Spectrum of -wave_type irregular: jonswap or pm (Pierson-Moskowitz)", nullptr, spectra, 2, spectra[spectrum], &spectrum, nullptr));
-  PetscCall(PetscOptionsReal("-wave_hm0", "Target spectral significant wave height 4 sqrt(m0) at the wavemaker (irregular) [m], > 0 and <= 0.6 flume_depth", nullptr, p.hm0, &p.hm0, nullptr));
-  PetscCall(PetscOptionsReal("-wave_tp", "Peak period (irregular) [s], > 0, with kp flume_depth from 0.3 to 6", nullptr, p.tp, &p.tp, nullptr));
-  PetscCall(PetscOptionsReal("-wave_gamma", "JONSWAP peak enhancement factor (irregular, jonswap) [-], 1 to 10", nullptr, p.gamma, &p.gamma, nullptr));
-  PetscCall(options_int(PetscOptionsObject, "-wave_seed", "Seed of the component phases (irregular); the same seed gives the same sea on any rank count and after a restart [-], >= 0", nullptr, p.seed, &p.seed, nullptr));
-  PetscCall(options_int(PetscOptionsObject, "-wave_components", "Number of frequency components from 0.5 to 3 times the peak frequency (irregular) [-], 1 to 10000", nullptr, p.components, &p.components, nullptr));
-  PetscCall(PetscOptionsReal("-wave_paddle_gain", "Stroke calibration: the paddle moves this times the theory's path, and an absorbing paddle aims at this times the theory's elevation [-], 0.5 to 2", nullptr, p.paddle_gain, &p.paddle_gain, nullptr));
+  PetscCall(PetscOptionsEList(
+      "-wave_type",
+      "Piston wavemaker theory: none, cnoidal, solitary, irregular (a random sea from -wave_spectrum) or regular (Airy or second-order Stokes, -wave_order)",
+      nullptr, types, n_types, types[which], &which, nullptr));
+  PetscCall(PetscOptionsReal("-wave_height",
+                             "Local wave height at the wavemaker depth [m], >= 0 (0: from -wave_height_offshore)",
+                             nullptr, p.height, &p.height, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-wave_height_offshore",
+      "Offshore (deep-water) wave height H0, shoaled to the wavemaker depth by linear theory [m], >= 0", nullptr,
+      p.height_offshore, &p.height_offshore, nullptr));
+  PetscCall(PetscOptionsReal("-wave_period", "Wave period (cnoidal, regular) [s], > 0", nullptr, p.period, &p.period,
+                             nullptr));
+  PetscCall(options_int(
+      PetscOptionsObject, "-wave_order",
+      "Order of -wave_type regular: 1 (Airy wave, sinusoidal piston) or 2 (second-order Stokes wave, piston with Madsen's second-order correction) [-]",
+      nullptr, p.order, &p.order, nullptr));
+  PetscCall(PetscOptionsReal("-wave_ramp_periods",
+                             "Smooth start of the paddle over this many periods (irregular: peak periods) [-], 0 to 10",
+                             nullptr, p.ramp_periods, &p.ramp_periods, nullptr));
+  PetscCall(PetscOptionsBool("-wave_allow_breaking",
+                             "Allow a wave height above the breaking limit 0.78 h at the wavemaker", nullptr, allow,
+                             &allow, nullptr));
+  PetscCall(PetscOptionsEList("-wave_spectrum", "Spectrum of -wave_type irregular: jonswap or pm (Pierson-Moskowitz)",
+                              nullptr, spectra, 2, spectra[spectrum], &spectrum, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-wave_hm0",
+      "Target spectral significant wave height 4 sqrt(m0) at the wavemaker (irregular) [m], > 0 and <= 0.6 flume_depth",
+      nullptr, p.hm0, &p.hm0, nullptr));
+  PetscCall(PetscOptionsReal("-wave_tp", "Peak period (irregular) [s], > 0, with kp flume_depth from 0.3 to 6", nullptr,
+                             p.tp, &p.tp, nullptr));
+  PetscCall(PetscOptionsReal("-wave_gamma", "JONSWAP peak enhancement factor (irregular, jonswap) [-], 1 to 10",
+                             nullptr, p.gamma, &p.gamma, nullptr));
+  PetscCall(options_int(
+      PetscOptionsObject, "-wave_seed",
+      "Seed of the component phases (irregular); the same seed gives the same sea on any rank count and after a restart [-], >= 0",
+      nullptr, p.seed, &p.seed, nullptr));
+  PetscCall(
+      options_int(PetscOptionsObject, "-wave_components",
+                  "Number of frequency components from 0.5 to 3 times the peak frequency (irregular) [-], 1 to 10000",
+                  nullptr, p.components, &p.components, nullptr));
+  PetscCall(PetscOptionsReal(
+      "-wave_paddle_gain",
+      "Stroke calibration: the paddle moves this times the theory's path, and an absorbing paddle aims at this times the theory's elevation [-], 0.5 to 2",
+      nullptr, p.paddle_gain, &p.paddle_gain, nullptr));
   PetscOptionsEnd();
   p.type = types[which];
   p.spectrum = spectra[spectrum];
   p.allow_breaking = allow == PETSC_TRUE;
   MPSFLUME_CHECK_RANGE(comm, p.height >= 0 && std::isfinite(p.height), "-wave_height", p.height, "wave_height >= 0");
-  MPSFLUME_CHECK_RANGE(comm, p.height_offshore >= 0 && std::isfinite(p.height_offshore), "-wave_height_offshore", p.height_offshore,
-                       "wave_height_offshore >= 0");
+  MPSFLUME_CHECK_RANGE(comm, p.height_offshore >= 0 && std::isfinite(p.height_offshore), "-wave_height_offshore",
+                       p.height_offshore, "wave_height_offshore >= 0");
   MPSFLUME_CHECK_RANGE(comm, p.paddle_gain >= 0.5 && p.paddle_gain <= 2, "-wave_paddle_gain", p.paddle_gain,
                        "0.5 <= wave_paddle_gain <= 2");
   MPSFLUME_CHECK_RANGE(comm, p.period > 0 && std::isfinite(p.period), "-wave_period", p.period, "wave_period > 0");
@@ -76,8 +107,11 @@ PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
                        "1 <= wave_components <= 10000");
   MPSFLUME_CHECK_RANGE(comm, p.hm0 >= 0 && std::isfinite(p.hm0), "-wave_hm0", p.hm0,
                        "wave_hm0 >= 0 (> 0 with -wave_type irregular)");
-  PetscCheck(p.type != "irregular" || p.hm0 > 0, comm, PETSC_ERR_ARG_WRONG, "Option -wave_type irregular needs -wave_hm0 > 0");
-  PetscCheck(p.type == "none" || p.type == "irregular" || p.height > 0 || p.height_offshore > 0, comm, PETSC_ERR_ARG_WRONG, "Option -wave_type %s needs -wave_height or -wave_height_offshore > 0", p.type.c_str());
+  PetscCheck(p.type != "irregular" || p.hm0 > 0, comm, PETSC_ERR_ARG_WRONG,
+             "Option -wave_type irregular needs -wave_hm0 > 0");
+  PetscCheck(p.type == "none" || p.type == "irregular" || p.height > 0 || p.height_offshore > 0, comm,
+             PETSC_ERR_ARG_WRONG, "Option -wave_type %s needs -wave_height or -wave_height_offshore > 0",
+             p.type.c_str());
   PetscFunctionReturn(0);
 }
 

@@ -12,21 +12,21 @@
 namespace mpsflume {
 
 struct WaveParams {
-  std::string type = "none";   // none, cnoidal, solitary, irregular, regular
-  double height = 0.0;         // local height at the wavemaker (m); 0: use height_offshore
-  double height_offshore = 0.0;  // deep-water height H0 (m), shoaled by linear theory
-  double period = 1.5;         // s (cnoidal, regular)
-  double ramp_periods = 1.0;   // smooth start over this many periods (cnoidal, regular)
+  std::string type = "none";              // none, cnoidal, solitary, irregular, regular
+  double height = 0.0;                    // local height at the wavemaker (m); 0: use height_offshore
+  double height_offshore = 0.0;           // deep-water height H0 (m), shoaled by linear theory
+  double period = 1.5;                    // s (cnoidal, regular)
+  double ramp_periods = 1.0;              // smooth start over this many periods (cnoidal, regular)
   PetscInt order = kDefaultRegularOrder;  // regular: 1 Airy, 2 second-order Stokes (why 2: regular_wave.hpp)
-  bool allow_breaking = false; // permit H/h above the breaking limit at the wavemaker
-  double paddle_gain = 1.0;    // stroke calibration: the paddle moves this times the theory's path
+  bool allow_breaking = false;            // permit H/h above the breaking limit at the wavemaker
+  double paddle_gain = 1.0;               // stroke calibration: the paddle moves this times the theory's path
   // Irregular sea (type irregular); ramp_periods is then in units of tp.
   std::string spectrum = "jonswap";  // jonswap, pm
-  double hm0 = 0.0;            // target 4 sqrt(m0) at the wavemaker (m); required
-  double tp = 1.5;             // peak period (s)
-  double gamma = 3.3;          // JONSWAP peak enhancement
-  PetscInt seed = 0;           // phases
-  PetscInt components = 1000;  // number of frequency components
+  double hm0 = 0.0;                  // target 4 sqrt(m0) at the wavemaker (m); required
+  double tp = 1.5;                   // peak period (s)
+  double gamma = 3.3;                // JONSWAP peak enhancement
+  PetscInt seed = 0;                 // phases
+  PetscInt components = 1000;        // number of frequency components
 };
 
 // Limits of the irregular sea at the wavemaker depth h: Hm0 / h up to this unless

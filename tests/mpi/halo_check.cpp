@@ -72,14 +72,17 @@ constexpr int kRounds = 3;
 
 // Uniform in [-0.5, 0.5) from (id, salt): splitmix64, so the same on every rank.
 double hash_uniform(std::int64_t id, std::uint64_t salt) {
-  std::uint64_t z = static_cast<std::uint64_t>(id) * 0x9e3779b97f4a7c15ULL + salt * 0xbf58476d1ce4e5b9ULL + 0x1234567ULL;
+  std::uint64_t z =
+      static_cast<std::uint64_t>(id) * 0x9e3779b97f4a7c15ULL + salt * 0xbf58476d1ce4e5b9ULL + 0x1234567ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   z ^= z >> 31;
   return static_cast<double>(z >> 11) * 0x1.0p-53 - 0.5;
 }
 
-double phi_of(double x, double y) { return x * x + 3.0 * x * y + std::sin(y); }
+double phi_of(double x, double y) {
+  return x * x + 3.0 * x * y + std::sin(y);
+}
 
 struct Result {
   std::int64_t id;
@@ -88,8 +91,8 @@ struct Result {
 };
 
 struct Gathered {
-  std::vector<Result> results;                         // sorted by id
-  std::vector<std::vector<std::int64_t>> neighbours;   // same order: neighbour ids in list order
+  std::vector<Result> results;                        // sorted by id
+  std::vector<std::vector<std::int64_t>> neighbours;  // same order: neighbour ids in list order
 };
 
 // What a ghost must hold after update_ghosts(kGhostAll): its owner's values.
@@ -125,17 +128,18 @@ PetscErrorCode gatherv_bytes(MPI_Comm comm, const std::vector<T> &mine, std::vec
   }
   all.resize(to_all || rank == 0 ? total / sizeof(T) : 0);
   if (to_all)
-    PetscCallMPI(MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, comm));
+    PetscCallMPI(
+        MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, comm));
   else
-    PetscCallMPI(MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0, comm));
+    PetscCallMPI(
+        MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE, 0, comm));
   PetscFunctionReturn(0);
 }
 
 // Collective on comm: the owned results and neighbour-id lists of all ranks, on rank 0.
-PetscErrorCode gather_results(MPI_Comm comm, const Particles &p, const NeighborList &list,
-                              const std::vector<double> &n, const std::vector<double> &lap,
-                              const std::vector<double> &gx, const std::vector<double> &gy,
-                              const std::vector<double> &div, Gathered &out) {
+PetscErrorCode gather_results(MPI_Comm comm, const Particles &p, const NeighborList &list, const std::vector<double> &n,
+                              const std::vector<double> &lap, const std::vector<double> &gx,
+                              const std::vector<double> &gy, const std::vector<double> &div, Gathered &out) {
   PetscFunctionBeginUser;
   std::vector<Result> mine;
   std::vector<std::int64_t> ids;
@@ -234,8 +238,9 @@ PetscErrorCode run_rounds(MPI_Comm comm, const std::string &skip, std::vector<Ga
       }
     }
     if (rank == 0 && size > 1)
-      PetscCall(PetscPrintf(PETSC_COMM_SELF, "round %d: %lld particles changed rank, %zu neighbour rank(s) of rank 0\n", round,
-                            static_cast<long long>(decomp.stats().moved_global), decomp.neighbor_ranks().size()));
+      PetscCall(PetscPrintf(PETSC_COMM_SELF, "round %d: %lld particles changed rank, %zu neighbour rank(s) of rank 0\n",
+                            round, static_cast<long long>(decomp.stats().moved_global),
+                            decomp.neighbor_ranks().size()));
     PetscCall(decomp.build_ghosts(p));
     grid.build(p, geometry.box.xmin, geometry.box.ymin, radius, list);
 
@@ -275,7 +280,9 @@ PetscErrorCode run_rounds(MPI_Comm comm, const std::string &skip, std::vector<Ga
   PetscFunctionReturn(0);
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 double rel_diff(double a, double b) {
   const double scale = std::max({std::fabs(a), std::fabs(b), 1e-300});
@@ -283,8 +290,8 @@ double rel_diff(double a, double b) {
 }
 
 // Returns the number of failed checks (rank 0).
-int compare(const std::vector<Gathered> &ref, const std::vector<Gathered> &par,
-            const std::vector<std::int64_t> &stale, const std::vector<std::int64_t> &ghosts, int size) {
+int compare(const std::vector<Gathered> &ref, const std::vector<Gathered> &par, const std::vector<std::int64_t> &stale,
+            const std::vector<std::int64_t> &ghosts, int size) {
   int failures = 0;
   const auto check = [&failures](bool ok, const std::string &what) {
     std::printf("%s %s\n", ok ? "PASS" : "FAIL", what.c_str());
@@ -321,13 +328,16 @@ int compare(const std::vector<Gathered> &ref, const std::vector<Gathered> &par,
       }
       if (!same) ++value_differs;
     }
-    std::snprintf(line, sizeof line,
-                  "round %d: neighbour lists (%lld pairs) equal by id, in the same order: %zu differ as sets, %zu only in "
-                  "order", round, static_cast<long long>(pairs), set_differs, order_differs);
+    std::snprintf(
+        line, sizeof line,
+        "round %d: neighbour lists (%lld pairs) equal by id, in the same order: %zu differ as sets, %zu only in "
+        "order",
+        round, static_cast<long long>(pairs), set_differs, order_differs);
     check(set_differs == 0 && order_differs == 0, line);
     std::snprintf(line, sizeof line,
                   "round %d: n, Laplacian, gradient, divergence bitwise equal to 1 rank: %zu particles differ (largest "
-                  "relative difference %.3e)", round, value_differs, worst);
+                  "relative difference %.3e)",
+                  round, value_differs, worst);
     check(value_differs == 0, line);
     std::snprintf(line, sizeof line, "round %d: all %lld ghosts hold their owner's fields bit for bit (%lld stale)",
                   round, static_cast<long long>(ghosts[round]), static_cast<long long>(stale[round]));
@@ -369,7 +379,8 @@ int main(int argc, char **argv) {
   if (total_errors > 0) return 1;
   if (expect_mismatch) {
     if (rank == 0)
-      std::printf(total > 0 ? "the skipped refresh (%s) was detected\n" : "the skipped refresh (%s) went unnoticed\n", skip);
+      std::printf(total > 0 ? "the skipped refresh (%s) was detected\n" : "the skipped refresh (%s) went unnoticed\n",
+                  skip);
     return total > 0 ? 0 : 1;
   }
   return total == 0 ? 0 : 1;

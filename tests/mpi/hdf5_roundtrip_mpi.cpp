@@ -36,7 +36,9 @@ bool same_bits(const Row &a, const Row &b) {
          a.free_surface == b.free_surface && a.permeable == b.permeable;
 }
 
-std::size_t count_on(int rank) { return 4 + 5 * static_cast<std::size_t>(rank); }
+std::size_t count_on(int rank) {
+  return 4 + 5 * static_cast<std::size_t>(rank);
+}
 
 Particles make_particles(int rank) {
   Particles p;
@@ -63,7 +65,8 @@ Particles make_particles(int rank) {
 std::vector<Row> rows_of(const Particles &p) {
   std::vector<Row> rows;
   for (std::size_t i = 0; i < p.n_owned; ++i)
-    rows.push_back({p.id[i], p.x[i], p.y[i], p.u[i], p.v[i], p.p[i], p.n[i], p.kind[i], p.free_surface[i], p.permeable[i]});
+    rows.push_back(
+        {p.id[i], p.x[i], p.y[i], p.u[i], p.v[i], p.p[i], p.n[i], p.kind[i], p.free_surface[i], p.permeable[i]});
   return rows;
 }
 
@@ -149,8 +152,9 @@ PetscErrorCode run(const std::string &workdir, int *failures) {
     for (const auto &[name, v] : state.reals)
       state_same = state_same && std::memcmp(&v, &read_state.reals[name], sizeof v) == 0;
     for (const auto &[name, v] : state.real_arrays)
-      state_same = state_same && read_state.real_arrays[name].size() == v.size() &&
-                   (v.empty() || std::memcmp(v.data(), read_state.real_arrays[name].data(), v.size() * sizeof(double)) == 0);
+      state_same =
+          state_same && read_state.real_arrays[name].size() == v.size() &&
+          (v.empty() || std::memcmp(v.data(), read_state.real_arrays[name].data(), v.size() * sizeof(double)) == 0);
     check(state_same, "/state scalars, strings and arrays bitwise", n_readers, failures);
   }
   PetscCallMPI(MPI_Comm_free(&readers));

@@ -44,7 +44,9 @@ BreakerObservation observe(BreakerDetector &d, const Particles &p, double t) {
 }
 
 // Still water to 0.2 m, from the paddle to x = 3 m.
-bool calm(double x, double y) { return x < 3.0 && y < 0.2; }
+bool calm(double x, double y) {
+  return x < 3.0 && y < 0.2;
+}
 
 }  // namespace
 
@@ -68,7 +70,9 @@ TEST(BreakerDetector, overhanging_jet_then_its_touchdown_are_detected_in_order) 
   // The crest: water to y = 0.4 over 1.0 < x < 1.3; the jet: a 4 cm thick arm at
   // 0.36 < y < 0.40 reaching out to x = 1.5 over air (the level is at 0.2).
   const auto crest = [](double x, double y) { return x > 1.0 && x < 1.3 && y < 0.4; };
-  const auto jet = [&](double x, double y) { return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4); };
+  const auto jet = [&](double x, double y) {
+    return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4);
+  };
   const BreakerObservation o = observe(d, draw(jet), 0.5);
   // Covered air: columns 1.3 <= x < 1.5 (10 cells of 2 cm), rows 0.2 <= y < 0.36 (8
   // cells) = 80.
@@ -96,7 +100,9 @@ TEST(BreakerDetector, overhanging_jet_then_its_touchdown_are_detected_in_order) 
 // ahead of the jet; a pocket that flickers (a probe without it) restarts the count.
 TEST(BreakerDetector, a_small_pocket_counts_as_touchdown_only_when_it_lasts) {
   const auto crest = [](double x, double y) { return x > 1.0 && x < 1.3 && y < 0.4; };
-  const auto jet = [&](double x, double y) { return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4); };
+  const auto jet = [&](double x, double y) {
+    return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4);
+  };
   // The tip landed and the air under it filled but for one 2 cm cell at
   // 1.40 <= x < 1.42, 0.30 <= y < 0.32: a one-cell pocket whose shoreward edge is 1.42.
   const auto small = [&](double x, double y) {
@@ -139,7 +145,9 @@ TEST(BreakerDetector, a_jet_lapses_without_touchdown_in_its_window_and_a_pocket_
   BreakerDetector d;
   d.setup(flat_layout(), 0.6, 2 * kD0, 3, 1.0, 0);
   const auto crest = [](double x, double y) { return x > 1.0 && x < 1.3 && y < 0.4; };
-  const auto jet = [&](double x, double y) { return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4); };
+  const auto jet = [&](double x, double y) {
+    return calm(x, y) || crest(x, y) || (x >= 1.3 && x < 1.5 && y >= 0.36 && y < 0.4);
+  };
   observe(d, draw(jet), 0.5);
   ASSERT_TRUE(d.events().jet);
   // A bubble far behind the jet (x = 0.5 m) within the window is not its touchdown.

@@ -44,12 +44,14 @@ Particles shuffled_block(unsigned seed) {
   return p;
 }
 
-using Record = std::tuple<double, double, double, double, double, double, std::int32_t, std::uint8_t, std::uint8_t, PetscInt>;
+using Record =
+    std::tuple<double, double, double, double, double, double, std::int32_t, std::uint8_t, std::uint8_t, PetscInt>;
 
 std::map<std::int64_t, Record> records(const Particles &p) {
   std::map<std::int64_t, Record> r;
   for (std::size_t i = 0; i < p.n_owned; ++i)
-    r[p.id[i]] = Record{p.x[i], p.y[i], p.u[i], p.v[i], p.p[i], p.n[i], p.kind[i], p.free_surface[i], p.permeable[i], p.row[i]};
+    r[p.id[i]] =
+        Record{p.x[i], p.y[i], p.u[i], p.v[i], p.p[i], p.n[i], p.kind[i], p.free_surface[i], p.permeable[i], p.row[i]};
   return r;
 }
 

@@ -74,7 +74,7 @@ TEST(CollisionModel, leaves_receding_and_distant_pairs_and_ghosts_alone) {
   Particles p;
   p.push_back(0.0, 0.0, -1.0, 0.0, kFluid, 0);  // with 1: closer than the distance, receding
   p.push_back(0.004, 0.0, 1.0, 0.0, kFluid, 1);
-  p.push_back(1.0, 0.0, 1.0, 0.0, kFluid, 2);   // with 3: approaching, but 0.006 apart
+  p.push_back(1.0, 0.0, 1.0, 0.0, kFluid, 2);  // with 3: approaching, but 0.006 apart
   p.push_back(1.006, 0.0, -1.0, 0.0, kFluid, 3);
   std::vector<double> u(4), v(4);
   apply_collision_model(p, all_pairs(p), kDistance, kRestitution, kDt, u.data(), v.data());

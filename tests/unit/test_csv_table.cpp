@@ -56,9 +56,10 @@ TEST(CsvTable, HeaderThenOneLinePerRow) {
     ASSERT_EQ(t.append({0.0, 0.0, 0.0, 0.0}), 0);
     ASSERT_EQ(t.append({0.125, -0.0123456789, 1234.56789012, 17.0}), 0);
   }
-  EXPECT_EQ(read_text(path), "time,eta,volume,cells\n"
-                             "0.000000,0,0,0\n"
-                             "0.125000,-0.0123457,1234.56789,17\n");
+  EXPECT_EQ(read_text(path),
+            "time,eta,volume,cells\n"
+            "0.000000,0,0,0\n"
+            "0.125000,-0.0123457,1234.56789,17\n");
   std::remove(path.c_str());
 }
 
@@ -104,9 +105,10 @@ TEST(CsvTable, ContinuesFromTheCheckpointSizeCuttingLaterRows) {
     EXPECT_EQ(t.bytes(), at_checkpoint);
     ASSERT_EQ(t.append({0.2, 4.0, 5.0, 6.0}), 0);
   }
-  EXPECT_EQ(read_text(path), "time,eta,volume,cells\n"
-                             "0.100000,1,2,3\n"
-                             "0.200000,4,5,6\n");
+  EXPECT_EQ(read_text(path),
+            "time,eta,volume,cells\n"
+            "0.100000,1,2,3\n"
+            "0.200000,4,5,6\n");
   std::remove(path.c_str());
 }
 

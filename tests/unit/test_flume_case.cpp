@@ -194,7 +194,8 @@ TEST(FlumeCase, ids_are_unique_and_independent_of_the_rank_count) {
   ASSERT_EQ(build_flume_case_share(PETSC_COMM_SELF, 0, 1, f, walls, mps, whole, g, L), 0);
   std::map<std::int64_t, std::tuple<double, double, int, int>> by_id;
   for (std::size_t i = 0; i < whole.n_owned; ++i)
-    ASSERT_TRUE(by_id.emplace(whole.id[i], std::make_tuple(whole.x[i], whole.y[i], whole.kind[i], whole.permeable[i])).second);
+    ASSERT_TRUE(
+        by_id.emplace(whole.id[i], std::make_tuple(whole.x[i], whole.y[i], whole.kind[i], whole.permeable[i])).second);
   EXPECT_EQ(by_id.begin()->first, 0);
   EXPECT_EQ(by_id.rbegin()->first, static_cast<std::int64_t>(whole.n_owned) - 1);
   std::size_t total = 0;
@@ -262,7 +263,8 @@ TEST(FlumeCase, read_params_resolves_defaults_and_rejects_out_of_range_values) {
   {
     // A crest with a flat channel, a given length or a permeable layer.
     ASSERT_EQ(PetscOptionsSetValue(nullptr, "-flume_crest_height", "0.05"), 0);
-    for (const auto &kv : {std::pair<const char *, const char *>{"-flume_slope", "0"}, {"-flume_length", "6"},
+    for (const auto &kv : {std::pair<const char *, const char *>{"-flume_slope", "0"},
+                           {"-flume_length", "6"},
                            {"-permeable_thickness", "0.05"}}) {
       ASSERT_EQ(PetscOptionsSetValue(nullptr, kv.first, kv.second), 0);
       FlumeParams f;

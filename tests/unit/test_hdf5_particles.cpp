@@ -29,7 +29,9 @@ std::string temp_path(const std::string &tag) {
   return "/tmp/mpsflume_test_" + std::to_string(static_cast<long>(getpid())) + "_" + tag;
 }
 
-bool file_exists(const std::string &path) { return std::ifstream(path).good(); }
+bool file_exists(const std::string &path) {
+  return std::ifstream(path).good();
+}
 
 std::string read_text(const std::string &path) {
   std::ifstream in(path, std::ios::binary);
@@ -40,9 +42,7 @@ std::string read_text(const std::string &path) {
 
 std::size_t count_of(const std::string &text, const std::string &needle) {
   std::size_t n = 0;
-  for (std::size_t pos = text.find(needle); pos != std::string::npos;
-       pos = text.find(needle, pos + 1))
-    ++n;
+  for (std::size_t pos = text.find(needle); pos != std::string::npos; pos = text.find(needle, pos + 1)) ++n;
   return n;
 }
 
@@ -120,8 +120,7 @@ std::string read_string_attribute(hid_t loc, const char *name) {
   if (attr < 0) return "<missing>";
   const hid_t type = H5Aget_type(attr);
   std::string value = "<not a variable-length UTF-8 string>";
-  if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) > 0 &&
-      H5Tget_cset(type) == H5T_CSET_UTF8) {
+  if (H5Tget_class(type) == H5T_STRING && H5Tis_variable_str(type) > 0 && H5Tget_cset(type) == H5T_CSET_UTF8) {
     char *text = nullptr;
     if (H5Aread(attr, type, &text) >= 0 && text) value = text;
     H5free_memory(text);
@@ -183,8 +182,7 @@ TEST(Hdf5Particles, HeaderAttributesRoundTripExactly) {
   const std::string options = "{\"case\": \"flume\",\n \"nu\": 1e-6, \"name\": \"\xce\xbd <&>\"}";
   const double time = 12.345678901234567, dt = 1.0 / 3.0;
   const std::int64_t step = 9'876'543'210LL;
-  ASSERT_EQ(write_particles_h5(PETSC_COMM_WORLD, path, make_particles(3), time, step, dt, options),
-            0);
+  ASSERT_EQ(write_particles_h5(PETSC_COMM_WORLD, path, make_particles(3), time, step, dt, options), 0);
 
   Particles read;
   H5Header header;
@@ -245,8 +243,8 @@ TEST(Hdf5Particles, FileLayoutMatchesOutputContract) {
     H5T_class_t cls;
     std::size_t bytes;
   };
-  for (const RootAttr &a : {RootAttr{"time", H5T_FLOAT, 8}, RootAttr{"step", H5T_INTEGER, 8},
-                            RootAttr{"dt", H5T_FLOAT, 8}}) {
+  for (const RootAttr &a :
+       {RootAttr{"time", H5T_FLOAT, 8}, RootAttr{"step", H5T_INTEGER, 8}, RootAttr{"dt", H5T_FLOAT, 8}}) {
     const hid_t attr = H5Aopen(root, a.name, H5P_DEFAULT);
     ASSERT_GE(attr, 0) << a.name;
     const hid_t type = H5Aget_type(attr);
@@ -351,9 +349,9 @@ TEST(Hdf5Particles, ReadDropsGhostsAndStaleEntries) {
   ASSERT_EQ(read_particles_h5(PETSC_COMM_WORLD, path, read, header), 0);
   EXPECT_EQ(read.n_owned, 20u);
   EXPECT_EQ(read.n_ghost, 0u);
-  for (std::size_t s : {read.x.size(), read.y.size(), read.u.size(), read.v.size(), read.p.size(),
-                        read.kind.size(), read.id.size(), read.n.size(), read.free_surface.size(),
-                        read.permeable.size(), read.row.size()})
+  for (std::size_t s :
+       {read.x.size(), read.y.size(), read.u.size(), read.v.size(), read.p.size(), read.kind.size(), read.id.size(),
+        read.n.size(), read.free_surface.size(), read.permeable.size(), read.row.size()})
     EXPECT_EQ(s, 20u);
   for (const PetscInt r : read.row) EXPECT_EQ(r, -1);
   expect_same_particles_by_id(written, read);
@@ -362,8 +360,7 @@ TEST(Hdf5Particles, ReadDropsGhostsAndStaleEntries) {
 
 TEST(Hdf5Particles, RewriteReplacesEarlierFileUnderSameName) {
   const std::string path = temp_path("rewrite.h5");
-  ASSERT_EQ(write_particles_h5(PETSC_COMM_WORLD, path, make_particles(30), 1.0, 1, 0.1, "first"),
-            0);
+  ASSERT_EQ(write_particles_h5(PETSC_COMM_WORLD, path, make_particles(30), 1.0, 1, 0.1, "first"), 0);
   const Particles second = make_particles(12);
   ASSERT_EQ(write_particles_h5(PETSC_COMM_WORLD, path, second, 2.0, 2, 0.1, "second"), 0);
   Particles read;
@@ -379,8 +376,8 @@ TEST(Hdf5Particles, WriteIntoMissingDirectoryReturnsErrorAndCreatesNothing) {
   const std::string dir = temp_path("no_such_dir");
   const std::string path = dir + "/out.h5";
   const Particles p = make_particles(5);
-  const PetscErrorCode ierr = expect_quiet_failure(
-      [&] { return write_particles_h5(PETSC_COMM_WORLD, path, p, 0.0, 0, 0.0, ""); });
+  const PetscErrorCode ierr =
+      expect_quiet_failure([&] { return write_particles_h5(PETSC_COMM_WORLD, path, p, 0.0, 0, 0.0, ""); });
   EXPECT_NE(ierr, 0);
   EXPECT_FALSE(file_exists(path));
   EXPECT_FALSE(file_exists(path + ".tmp"));
@@ -400,12 +397,10 @@ TEST(XdmfWriter, DocumentListsEveryAddedOutputAsUniformGrid) {
   const std::string dir = "/tmp";
   const std::string name = "mpsflume_test_" + std::to_string(static_cast<long>(getpid())) + ".xmf";
   XdmfWriter xdmf(dir, name);
-  const std::vector<std::string> files = {"particles_000000.h5", "particles_000010.h5",
-                                          "particles_000020.h5"};
+  const std::vector<std::string> files = {"particles_000000.h5", "particles_000010.h5", "particles_000020.h5"};
   const double times[] = {0.0, 0.25, 0.1 + 0.2};
   const std::int64_t counts[] = {317, 318, 0};
-  for (int k = 0; k < 3; ++k)
-    ASSERT_EQ(xdmf.add(PETSC_COMM_WORLD, files[k], times[k], counts[k]), 0);
+  for (int k = 0; k < 3; ++k) ASSERT_EQ(xdmf.add(PETSC_COMM_WORLD, files[k], times[k], counts[k]), 0);
   EXPECT_EQ(xdmf.size(), 3u);
   ASSERT_EQ(xdmf.path(), dir + "/" + name);
 
@@ -421,8 +416,7 @@ TEST(XdmfWriter, DocumentListsEveryAddedOutputAsUniformGrid) {
   EXPECT_EQ(count_of(doc, "TopologyType=\"Polyvertex\""), 3u);
   EXPECT_EQ(count_of(doc, "GeometryType=\"XY\""), 3u);
   // Each grid references every field of the table, in its own file.
-  for (const std::string &f : files)
-    EXPECT_EQ(count_of(doc, ">" + f + ":/particles/"), output_fields().size()) << f;
+  for (const std::string &f : files) EXPECT_EQ(count_of(doc, ">" + f + ":/particles/"), output_fields().size()) << f;
   for (const OutputField &f : output_fields())
     EXPECT_EQ(count_of(doc, ":/particles/" + std::string(f.name) + "<"), 3u) << f.name;
   EXPECT_NE(doc.find("<Time Value=\"0.25\"/>"), std::string::npos);
@@ -442,8 +436,7 @@ TEST(XdmfWriter, DocumentListsEveryAddedOutputAsUniformGrid) {
 
 TEST(XdmfWriter, AddIntoMissingDirectoryReturnsErrorAndForgetsTheStep) {
   XdmfWriter xdmf(temp_path("no_such_xdmf_dir"), "particles.xmf");
-  const PetscErrorCode ierr =
-      expect_quiet_failure([&] { return xdmf.add(PETSC_COMM_WORLD, "a.h5", 0.0, 1); });
+  const PetscErrorCode ierr = expect_quiet_failure([&] { return xdmf.add(PETSC_COMM_WORLD, "a.h5", 0.0, 1); });
   EXPECT_NE(ierr, 0);
   EXPECT_EQ(xdmf.size(), 0u);
   EXPECT_FALSE(file_exists(xdmf.path()));

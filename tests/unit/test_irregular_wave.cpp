@@ -31,10 +31,10 @@ IrregularWaveSpec flume_spec() {
   return s;
 }
 
-std::string thrown_message(const std::function<void()>& f) {
+std::string thrown_message(const std::function<void()> &f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument &e) {
     return e.what();
   }
   return {};
@@ -80,7 +80,7 @@ TEST(IrregularSpectrum, DiscreteComponentsCarryExactlyTheTargetM0) {
     s.components = n;
     const IrregularWave w(s, 0.25, kG);
     double m0 = 0.0;
-    for (const WaveComponent& c : w.components()) m0 += 0.5 * c.amplitude * c.amplitude;
+    for (const WaveComponent &c : w.components()) m0 += 0.5 * c.amplitude * c.amplitude;
     // The only error is rounding in a sum of n terms.
     EXPECT_NEAR(m0 / (s.hm0 * s.hm0 / 16.0), 1.0, 1e-12) << n << " components";
   }
@@ -153,7 +153,7 @@ TEST(IrregularWave, SameSeedSameSeaDifferentSeedDifferent) {
   EXPECT_GE(differ, 95);
   // Phases fill [0, 2 pi): 1000 uniform draws put ~100 in each tenth (binomial sd 9.5).
   std::vector<int> bins(10, 0);
-  for (const WaveComponent& comp : a.components()) {
+  for (const WaveComponent &comp : a.components()) {
     ASSERT_GE(comp.phase, 0.0);
     ASSERT_LT(comp.phase, 2.0 * kPi);
     ++bins[static_cast<std::size_t>(comp.phase / (0.2 * kPi))];
@@ -203,7 +203,7 @@ TEST(IrregularWave, ShallowWaterSurfaceIsPaddleFluxOverCelerity) {
 
 TEST(IrregularWave, StrokeIsAmplitudeOverTransferFunction) {
   const IrregularWave w(flume_spec(), 0.25, kG);
-  for (const WaveComponent& c : w.components()) {
+  for (const WaveComponent &c : w.components()) {
     ASSERT_NEAR(c.stroke * piston_transfer(c.k * 0.25), c.amplitude, 1e-15);
     ASSERT_NEAR(kG * c.k * std::tanh(c.k * 0.25), c.omega * c.omega, 1e-12 * c.omega * c.omega);
   }
@@ -211,7 +211,7 @@ TEST(IrregularWave, StrokeIsAmplitudeOverTransferFunction) {
 
 // Periodogram of a record by a direct DFT at the record's own frequencies j / T_rec, smoothed
 // by a running mean over `width` bins; returns {Hm0 = 4 sqrt(m0), Tp = 1 / f at the peak}.
-std::pair<double, double> record_hm0_tp(const std::vector<double>& eta, double dt, double f_max, int width) {
+std::pair<double, double> record_hm0_tp(const std::vector<double> &eta, double dt, double f_max, int width) {
   const std::size_t n = eta.size();
   const double t_rec = dt * static_cast<double>(n);
   double mean = 0.0;

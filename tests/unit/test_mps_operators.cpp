@@ -1,7 +1,7 @@
 // MPS operators on perfect and randomly perturbed lattices against exact values.
 #include <_hypre_parcsr_mv.h>
-#include <petscmathypre.h>
 #include <gtest/gtest.h>
+#include <petscmathypre.h>
 
 #include <cmath>
 #include <random>
@@ -55,8 +55,9 @@ NeighborList neighbors_of(const Particles &p, double radius) {
 // The published lattice sums (shared/reference/README.md) are reproduced both by the
 // closed lattice sum and by summing over an actual particle lattice with the cell list.
 TEST(Kernels, n0_and_lambda_match_published_lattice_sums) {
-  const struct { double re, n0, lambda; } published[] = {
-      {2.1, 6.539697, 1.388351}, {3.1, 18.976417, 2.448472}, {4.1, 37.699453, 3.843746}};
+  const struct {
+    double re, n0, lambda;
+  } published[] = {{2.1, 6.539697, 1.388351}, {3.1, 18.976417, 2.448472}, {4.1, 37.699453, 3.843746}};
   for (const auto &ref : published) {
     const LatticeConstants c = lattice_constants(ref.re, 1.0);
     // The published values are rounded to 6 decimals.

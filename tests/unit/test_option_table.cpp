@@ -157,8 +157,11 @@ struct Steps {
 
 const OptionRow<Steps> kStepsKeys[] = {
     {{"-opttab_dt_max", "Largest time step", "s", exclusive(0), kNoBound}, &Steps::dt_max},
-    {{"-opttab_dt_min", "Smallest time step", "s", exclusive(0), inclusive_of("dt_max")}, &Steps::dt_min,
-     [](const Steps &s) { return BoundValues{NAN, s.dt_max}; }},
+    {{"-opttab_dt_min", "Smallest time step", "s", exclusive(0), inclusive_of("dt_max")},
+     &Steps::dt_min,
+     [](const Steps &s) {
+       return BoundValues{NAN, s.dt_max};
+     }},
     {{"-opttab_max_steps", "Stop after this many steps", "steps", inclusive(-1), kNoBound}, &Steps::max_steps},
 };
 

@@ -116,11 +116,10 @@ TEST(PaddleAbsorption, TheClosedLoopSendsNothingOfAnIncomingWaveBack) {
 // U_c = -G sqrt(g/h) e_f: the gain scales the correction and nothing else, and G = 0 leaves
 // the paddle on its target path exactly (X_c = 0 bit for bit), whatever it measures.
 TEST(PaddleAbsorption, TheGainScalesTheCorrectionAndZeroGainOnlyMeasures) {
-  PaddleAbsorber one(kG, kH, 0.05, 3.0, 10.0), half(kG, kH, 0.05, 3.0, 10.0, 0.5),
-      none(kG, kH, 0.05, 3.0, 10.0, 0.0);
+  PaddleAbsorber one(kG, kH, 0.05, 3.0, 10.0), half(kG, kH, 0.05, 3.0, 10.0, 0.5), none(kG, kH, 0.05, 3.0, 10.0, 0.0);
   for (int n = 0; n < 500; ++n) {
     const double e = 0.01 * std::sin(0.02 * n) + 0.003;
-    for (PaddleAbsorber* a : {&one, &half, &none}) {
+    for (PaddleAbsorber *a : {&one, &half, &none}) {
       a->observe(e, 1e-3);
       a->advance(1e-3);
     }
@@ -149,7 +148,7 @@ TEST(PaddleAbsorption, TargetElevationIsTheTheorysWaveAtTheMovingPaddle) {
   // Cnoidal with a ramp of 2 periods: r = (1 - cos(pi t / 2T)) / 2 is exactly 1/2 at t = T.
   const double T = 1.5;
   PistonWavemaker cn(WaveTheory::kCnoidal, 0.02, T, kH, kG, 2.0);
-  const CnoidalWave& cw = *cn.cnoidal_wave();
+  const CnoidalWave &cw = *cn.cnoidal_wave();
   EXPECT_EQ(cn.target_elevation(0.0), 0.0);
   EXPECT_NEAR(cn.target_elevation(T), 0.5 * eta(cw, cn.position(T), T), 1e-15);
   EXPECT_DOUBLE_EQ(cn.target_elevation(3.4 * T), eta(cw, cn.position(3.4 * T), 3.4 * T));
@@ -164,7 +163,7 @@ TEST(PaddleAbsorption, ThePaddleGainScalesTheStrokeAndTheTarget) {
       unit(WaveTheory::kCnoidal, 0.02, T, kH, kG, 2.0);
   cal.set_paddle_gain(G);
   unit.set_paddle_gain(1.0);
-  const CnoidalWave& cw = *ref.cnoidal_wave();
+  const CnoidalWave &cw = *ref.cnoidal_wave();
   for (double t : {0.4, 1.1, 3.3, 5.05}) {
     EXPECT_EQ(cal.position(t), G * ref.position(t)) << t;
     EXPECT_EQ(cal.velocity(t), G * ref.velocity(t)) << t;

@@ -67,17 +67,20 @@ constexpr Frame kAllSides{3, 3, 3, 3};
 constexpr Frame kTank{4, 4, 4, 0};
 
 // The list the integrator would pass: radius re plus a skin.
-NeighborList list_for(const Particles &p, double d0 = kD0) { return neighbors_within(p, (kRe + 0.5) * d0); }
+NeighborList list_for(const Particles &p, double d0 = kD0) {
+  return neighbors_within(p, (kRe + 0.5) * d0);
+}
 
-double n0_at(double d0) { return lattice_constants(kRe, d0).n0; }
+double n0_at(double d0) {
+  return lattice_constants(kRe, d0).n0;
+}
 
 struct Shift {
   std::vector<double> dx, dy, nx, ny;
   ShiftSummary summary;
 };
 
-Shift shift_of(const Particles &p, const std::vector<std::uint8_t> &surface, ShiftingParams params,
-               double d0 = kD0) {
+Shift shift_of(const Particles &p, const std::vector<std::uint8_t> &surface, ShiftingParams params, double d0 = kD0) {
   Shift s;
   s.dx.assign(p.n_owned, -1.0);
   s.dy.assign(p.n_owned, -1.0);

@@ -70,9 +70,9 @@ TEST(PermeableDrag, uniform_flow_gives_the_quadratic_drag_along_the_flow) {
 TEST(PermeableDrag, u_bar_includes_the_particle_itself_and_fluid_neighbours_within_alpha_d0_only) {
   Particles p;
   p.push_back(0.0, 0.0, 1.0, 0.0, kFluid, 0);
-  p.push_back(kD0, 0.0, 3.0, 0.0, kFluid, 1);            // inside alpha d0
-  p.push_back(0.0, kD0, 100.0, 0.0, kWall, 2);           // a wall: not averaged
-  p.push_back(2.5 * kD0, 0.0, 50.0, 0.0, kFluid, 3);     // outside alpha d0
+  p.push_back(kD0, 0.0, 3.0, 0.0, kFluid, 1);                 // inside alpha d0
+  p.push_back(0.0, kD0, 100.0, 0.0, kWall, 2);                // a wall: not averaged
+  p.push_back(2.5 * kD0, 0.0, 50.0, 0.0, kFluid, 3);          // outside alpha d0
   p.push_back(0.0, -2.0 * kD0 * 0.999, 0.0, 2.0, kFluid, 4);  // just inside
   p.permeable.assign(p.size(), 0);
   p.permeable[0] = 1;

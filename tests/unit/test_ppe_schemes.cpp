@@ -369,8 +369,8 @@ TEST(PpeMatrix, is_symmetric_positive_definite_with_higher_order_laplacian) {
   Mat A = nullptr, S = nullptr;
   Vec b = nullptr, bs = nullptr;
   ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, p, list, c, rows, k, &A, &b, nullptr, PpeMatrixStorage::kAij), 0);
-  ASSERT_EQ(assemble_ppe(PETSC_COMM_SELF, p, list, c, rows, PpeCoefficients{}, &S, &bs, nullptr,
-                         PpeMatrixStorage::kAij), 0);
+  ASSERT_EQ(
+      assemble_ppe(PETSC_COMM_SELF, p, list, c, rows, PpeCoefficients{}, &S, &bs, nullptr, PpeMatrixStorage::kAij), 0);
   PetscBool symmetric = PETSC_FALSE;
   ASSERT_EQ(MatIsSymmetric(A, 0.0, &symmetric), 0);
   EXPECT_TRUE(symmetric);

@@ -84,8 +84,8 @@ Step make_step() {
 
 // gamma (rho / dt^2) (n - n0) / n0 for a lattice at spacing s.
 double density_term(const Step &s, double spacing) {
-  return s.in.relaxation * s.in.density / (s.in.dt * s.in.dt) * (kD0 / spacing - 1.0) *
-         (s.c.n0_density + kNeighbours) / s.c.n0_density;
+  return s.in.relaxation * s.in.density / (s.in.dt * s.in.dt) * (kD0 / spacing - 1.0) * (s.c.n0_density + kNeighbours) /
+         s.c.n0_density;
 }
 
 // -(rho / dt) <div u*> with the divergence above.
@@ -93,8 +93,12 @@ double divergence_term(const Step &s) {
   return -s.in.density / s.in.dt * (-2.0 * kRate * compressed_number_density(s.c, kStarSpacing) / s.c.n0_density);
 }
 
-double standard_by_hand(const Step &s) { return density_term(s, kStarSpacing); }
-double mixed_by_hand(const Step &s) { return divergence_term(s) + density_term(s, kStartSpacing); }
+double standard_by_hand(const Step &s) {
+  return density_term(s, kStarSpacing);
+}
+double mixed_by_hand(const Step &s) {
+  return divergence_term(s) + density_term(s, kStartSpacing);
+}
 
 // Sums of 12 terms of order one and their difference from n0 (0.4 to 0.6 of it): round-off
 // is ~1e-14 of the source; 1e-10 of it still fails a swapped source, state or term by 15 % or

@@ -51,8 +51,10 @@ HalfLatticeSums half_lattice_sums() {
     for (int y = -3; y <= 0; ++y) {
       if (x == 0 && y == 0) continue;
       const double r2 = x * x + y * y, w = weight_r2(r2, kRe);
-      if (y == 0) s.own_row += w;
-      else s.below += w * -y / r2;
+      if (y == 0)
+        s.own_row += w;
+      else
+        s.below += w * -y / r2;
     }
   return s;
 }
@@ -62,7 +64,7 @@ HalfLatticeSums half_lattice_sums() {
 // away from the side walls (its neighbourhood is the lower half-lattice with its own row).
 struct LatticeCase {
   Block b = make_block(kNx, kNy, kD0, 0.0, 1);
-  NeighborList list = neighbors_within(b.p, kRe * kD0 * 1.01);
+  NeighborList list = neighbors_within(b.p, kRe *kD0 * 1.01);
   MpsConstants c = constants();
   std::vector<double> phi;
   std::vector<std::size_t> inside, top;
@@ -122,11 +124,16 @@ Expected expected(const LatticeCase &k, GradientForm form, std::size_t i) {
   }
   const double plain_x = kA * (0.5 + s.own_row / n0), plain_y = kB / 2.0;
   switch (form) {
-    case GradientForm::kPlain: return {true, plain_x, plain_y};
-    case GradientForm::kLocalMinimum: return {true, plain_x, plain_y - 4.0 * kA * s.below / n0};
-    case GradientForm::kSymmetric: return {true, plain_x, plain_y - 4.0 * k.phi[i] * s.below / (n0 * kD0)};
-    case GradientForm::kCmps: return {false, 0.0, 0.0};
-    case GradientForm::kCorrected: return {true, kA, kB};
+    case GradientForm::kPlain:
+      return {true, plain_x, plain_y};
+    case GradientForm::kLocalMinimum:
+      return {true, plain_x, plain_y - 4.0 * kA * s.below / n0};
+    case GradientForm::kSymmetric:
+      return {true, plain_x, plain_y - 4.0 * k.phi[i] * s.below / (n0 * kD0)};
+    case GradientForm::kCmps:
+      return {false, 0.0, 0.0};
+    case GradientForm::kCorrected:
+      return {true, kA, kB};
   }
   return {false, 0.0, 0.0};
 }
@@ -134,7 +141,9 @@ Expected expected(const LatticeCase &k, GradientForm form, std::size_t i) {
 // Round-off: each sum cancels about 12 terms of size up to |p| w / r ~ 3e5 Pa/m, so its error
 // is ~1e-15 of |p| / d0 (the symmetric form's terms carry p_i itself); 1e-10 of it is 3e-5
 // Pa/m, while the forms differ by at least 2e2 Pa/m at some checked particle.
-double tolerance() { return 1e-10 * (kP0 + std::abs(kB) * kNy * kD0) / kD0; }
+double tolerance() {
+  return 1e-10 * (kP0 + std::abs(kB) * kNy * kD0) / kD0;
+}
 
 // The largest miss of `form`'s result against `truth`'s expectations over the checked particles.
 double largest_miss(const LatticeCase &k, const Gradient &g, GradientForm truth) {
@@ -181,7 +190,9 @@ TEST(PressureGradient, symmetric_is_exact_inside_and_carries_p_i_at_a_flat_surfa
   expect_form_matches_hand_values(GradientForm::kSymmetric);
 }
 
-TEST(PressureGradient, cmps_is_blind_to_a_linear_field_inside) { expect_form_matches_hand_values(GradientForm::kCmps); }
+TEST(PressureGradient, cmps_is_blind_to_a_linear_field_inside) {
+  expect_form_matches_hand_values(GradientForm::kCmps);
+}
 
 TEST(PressureGradient, gc_is_exact_inside_and_at_a_flat_surface) {
   expect_form_matches_hand_values(GradientForm::kCorrected);
@@ -195,8 +206,10 @@ TEST(PressureGradient, each_form_fails_every_other_forms_expectations) {
     const Gradient g = computed(k, form);
     for (GradientForm truth : kForms) {
       const double miss = largest_miss(k, g, truth);
-      if (truth == form) EXPECT_LT(miss, tolerance()) << name(form);
-      else EXPECT_GT(miss, 1e6 * tolerance()) << name(form) << " against " << name(truth) << "'s values";
+      if (truth == form)
+        EXPECT_LT(miss, tolerance()) << name(form);
+      else
+        EXPECT_GT(miss, 1e6 * tolerance()) << name(form) << " against " << name(truth) << "'s values";
     }
   }
 }

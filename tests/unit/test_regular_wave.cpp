@@ -26,12 +26,14 @@ constexpr double kG = 9.81;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-double rel_err(double value, double reference) { return std::fabs(value - reference) / std::fabs(reference); }
+double rel_err(double value, double reference) {
+  return std::fabs(value - reference) / std::fabs(reference);
+}
 
-std::string thrown_message(const std::function<void()>& f) {
+std::string thrown_message(const std::function<void()> &f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument &e) {
     return e.what();
   }
   return {};
@@ -61,7 +63,9 @@ double transfer_reference(double kh) {
 }
 
 // Period of the wave with wavenumber-depth kh at depth h.
-double period_for_kh(double kh, double h) { return 2.0 * kPi / std::sqrt(kG * kh / h * std::tanh(kh)); }
+double period_for_kh(double kh, double h) {
+  return 2.0 * kPi / std::sqrt(kG * kh / h * std::tanh(kh));
+}
 
 // ---------------------------------------------------------------------------------------------
 // Dispersion and transfer function
@@ -165,7 +169,7 @@ TEST(RegularWave, SecondOrderCorrectionMatchesMadsenFormula) {
   struct Case {
     double H, T, h;
   };
-  for (const Case& c : {Case{0.02, 1.5, 0.2}, Case{0.02, 1.2, 0.16}, Case{0.05, 1.0, 0.5}, Case{0.01, 3.0, 0.3}}) {
+  for (const Case &c : {Case{0.02, 1.5, 0.2}, Case{0.02, 1.2, 0.16}, Case{0.05, 1.0, 0.5}, Case{0.01, 3.0, 0.3}}) {
     const RegularWave w = make_regular_wave(c.H, c.T, c.h, kG, 2);
     const double k = bisect_k(2.0 * kPi / c.T, c.h);
     const double kh = k * c.h;
@@ -181,8 +185,7 @@ TEST(RegularWave, SecondOrderCorrectionMatchesMadsenFormula) {
     EXPECT_NEAR(X - 0.5 * w.stroke * std::sin(kPi / 4.0), X2, 1e-14 * w.stroke) << "T=" << c.T;
   }
   // mpmath: H = 0.02 m, T = 1.5 s, h = 0.2 m: X2 = 5.24069061798567633236975501626e-4 m.
-  EXPECT_LT(rel_err(make_regular_wave(0.02, 1.5, 0.2, kG, 2).paddle_second, 5.24069061798567633236975501626e-4),
-            1e-12);
+  EXPECT_LT(rel_err(make_regular_wave(0.02, 1.5, 0.2, kG, 2).paddle_second, 5.24069061798567633236975501626e-4), 1e-12);
 }
 
 TEST(RegularWave, MadsenTermsAreTheSecondOrderFluxBalanceOfThePiston) {
@@ -246,7 +249,7 @@ TEST(RegularWave, NoMeanDriftOrOffsetAfterTheRamp) {
   for (int order : {1, 2}) {
     for (double n_ramp : {0.0, 1.0, 1.5, 2.3}) {
       PistonWavemaker pw(make_regular_wave(0.02, 1.2, 0.16, kG, order), n_ramp);
-      const RegularWave& w = *pw.regular_wave();
+      const RegularWave &w = *pw.regular_wave();
       const double t0 = n_ramp * w.T + 0.123;
       // The periodic trapezoid rule with 64 points integrates trigonometric polynomials of
       // degree below 64 exactly, so the mean is zero up to rounding of 64 terms of size S.
@@ -399,7 +402,7 @@ TEST(PistonWavemaker, RegularTheoryIsParsedAndPassesTheWaveOn) {
   EXPECT_EQ(first.regular_wave()->order, 1);
   EXPECT_EQ(first.theory(), WaveTheory::kRegular);
 
-  const RegularWave& w = *generic.regular_wave();
+  const RegularWave &w = *generic.regular_wave();
   const double Tr = 1.0 * w.T;
   for (double t : {0.0, 0.3, 1.1, 4.56}) {
     EXPECT_EQ(generic.position(t), paddle_position(w, t, Tr));

@@ -93,9 +93,9 @@ TEST(WallPutback, puts_fluid_behind_the_paddle_on_its_face_at_least_at_its_speed
   const FlumeLayout L = flat_then_slope();
   const PaddleFace paddle{0.1, 0.25};
   Particles p;
-  p.push_back(0.05, 0.2, 0.0, -0.1, kFluid, 0);   // behind the face: onto it, at its speed
-  p.push_back(0.08, 0.2, 0.4, -0.1, kFluid, 1);   // behind it but faster: keeps its speed
-  p.push_back(0.05, 0.6, 0.0, -0.1, kFluid, 2);   // above the paddle's top: nothing to cross
+  p.push_back(0.05, 0.2, 0.0, -0.1, kFluid, 0);     // behind the face: onto it, at its speed
+  p.push_back(0.08, 0.2, 0.4, -0.1, kFluid, 1);     // behind it but faster: keeps its speed
+  p.push_back(0.05, 0.6, 0.0, -0.1, kFluid, 2);     // above the paddle's top: nothing to cross
   p.push_back(0.05, -0.003, 0.0, -0.1, kFluid, 3);  // behind the face and in the bed: both
   EXPECT_EQ(put_fluid_back_on_walls(p, L, paddle), 4);
   EXPECT_EQ(p.x[0], 0.1);

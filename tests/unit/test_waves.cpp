@@ -30,10 +30,10 @@ double rel_err(double value, double reference) {
   return std::fabs(value - reference) / std::fabs(reference);
 }
 
-std::string thrown_message(const std::function<void()>& f) {
+std::string thrown_message(const std::function<void()> &f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument &e) {
     return e.what();
   }
   return {};
@@ -45,12 +45,9 @@ struct CnoidalCase {
 
 // Sorensen's textbook example, the two flume waves at depths where cnoidal theory applies,
 // a tiny wave (m -> 0) and a very long one (1 - m = 7e-22, m rounds to 1 in double).
-const std::vector<CnoidalCase>& cnoidal_cases() {
-  static const std::vector<CnoidalCase> cases = {{2.0, 14.0, 4.0},
-                                                 {0.0936134634907, 1.0, 0.15},
-                                                 {0.114352692776, 1.5, 0.25},
-                                                 {0.001, 5.0, 1.0},
-                                                 {0.1, 30.0, 0.5}};
+const std::vector<CnoidalCase> &cnoidal_cases() {
+  static const std::vector<CnoidalCase> cases = {
+      {2.0, 14.0, 4.0}, {0.0936134634907, 1.0, 0.15}, {0.114352692776, 1.5, 0.25}, {0.001, 5.0, 1.0}, {0.1, 30.0, 0.5}};
   return cases;
 }
 
@@ -58,7 +55,7 @@ const std::vector<CnoidalCase>& cnoidal_cases() {
 // Cnoidal wave
 
 TEST(CnoidalWave, ParameterSolvesDefiningPeriodRelation) {
-  for (const auto& c : cnoidal_cases()) {
+  for (const auto &c : cnoidal_cases()) {
     const CnoidalWave w = make_cnoidal_wave(c.H, c.T, c.h, kG);
     const double target = kG * c.H * c.T * c.T / (c.h * c.h);
     // Bisection runs until the bracket in ln(m/(1-m)) cannot shrink, so the residual is at the
@@ -77,18 +74,48 @@ TEST(CnoidalWave, MatchesIndependentHighPrecisionSolution) {
   };
   // mpmath, 30 digits.
   const Ref refs[] = {
-      {{2.0, 14.0, 4.0}, 2.36168574304e-5, 6.71310299425, 1.00007336717, 7.13039003012,
-       99.8254604217, -0.297906479623, 311.410079637},
-      {{0.0936134634907, 1.0, 0.15}, 0.0566562504216, 2.8482496277, 1.06685082894,
-       1.18615554808, 1.18615554808, -0.03154779419, 39.0254415362},
-      {{0.114352692776, 1.5, 0.25}, 0.0581844880176, 2.83548052303, 1.06828916704,
-       1.53863136948, 2.30794705422, -0.0386802999735, 38.9832508951},
-      {{0.001, 5.0, 1.0}, 0.981535891634, 1.57812345232, 1.56352019075, 3.04806476422,
-       15.2403238211, -0.000498835211656, 0.232267470172},
-      {{0.1, 30.0, 0.5}, 7.12734167611e-22, 25.7327612199, 1.0, 2.41037591596, 72.3112774789,
-       -0.0038860967599, 4183.13668051},
+      {{2.0, 14.0, 4.0},
+       2.36168574304e-5,
+       6.71310299425,
+       1.00007336717,
+       7.13039003012,
+       99.8254604217,
+       -0.297906479623,
+       311.410079637},
+      {{0.0936134634907, 1.0, 0.15},
+       0.0566562504216,
+       2.8482496277,
+       1.06685082894,
+       1.18615554808,
+       1.18615554808,
+       -0.03154779419,
+       39.0254415362},
+      {{0.114352692776, 1.5, 0.25},
+       0.0581844880176,
+       2.83548052303,
+       1.06828916704,
+       1.53863136948,
+       2.30794705422,
+       -0.0386802999735,
+       38.9832508951},
+      {{0.001, 5.0, 1.0},
+       0.981535891634,
+       1.57812345232,
+       1.56352019075,
+       3.04806476422,
+       15.2403238211,
+       -0.000498835211656,
+       0.232267470172},
+      {{0.1, 30.0, 0.5},
+       7.12734167611e-22,
+       25.7327612199,
+       1.0,
+       2.41037591596,
+       72.3112774789,
+       -0.0038860967599,
+       4183.13668051},
   };
-  for (const auto& r : refs) {
+  for (const auto &r : refs) {
     const CnoidalWave w = make_cnoidal_wave(r.c.H, r.c.T, r.c.h, kG);
     // References are quoted to 12 digits; 1 - m is the most sensitive (d ln m1 = -2 dK), so it
     // gets 1e-9 and everything else 1e-10.
@@ -171,7 +198,7 @@ TEST(CnoidalWave, SurfaceHasZeroMeanOverAWavelength) {
   // eta is zero. The periodic trapezoid rule converges geometrically for this analytic
   // integrand; 8192 points put ~150 points across even the K = 25.7 crest, so the quadrature
   // error is at rounding level and 1e-9 H is a loose bound (the brief asked for 1e-3 H).
-  for (const auto& c : cnoidal_cases()) {
+  for (const auto &c : cnoidal_cases()) {
     const CnoidalWave w = make_cnoidal_wave(c.H, c.T, c.h, kG);
     const int n = 8192;
     double sum = 0.0;
@@ -198,19 +225,15 @@ TEST(CnoidalWave, SurfaceIsPeriodicAndSpansTroughToCrest) {
 }
 
 TEST(CnoidalWave, RejectsInvalidInputsNamingTheQuantity) {
-  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.0, 1.0, 0.2, kG); }).find("height"),
-            std::string::npos);
-  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.1, -1.0, 0.2, kG); }).find("period"),
-            std::string::npos);
-  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.1, 1.0, std::nan(""), kG); }).find("depth"),
-            std::string::npos);
-  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.1, 1.0, 0.2, 0.0); }).find("gravity"),
-            std::string::npos);
-  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.1, 1.0, std::numeric_limits<double>::infinity(), kG); }).find("depth"),
-            std::string::npos);
+  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.0, 1.0, 0.2, kG); }).find("height"), std::string::npos);
+  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.1, -1.0, 0.2, kG); }).find("period"), std::string::npos);
+  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.1, 1.0, std::nan(""), kG); }).find("depth"), std::string::npos);
+  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.1, 1.0, 0.2, 0.0); }).find("gravity"), std::string::npos);
+  EXPECT_NE(
+      thrown_message([] { make_cnoidal_wave(0.1, 1.0, std::numeric_limits<double>::infinity(), kG); }).find("depth"),
+      std::string::npos);
   // Deep water (h/L0 = 25): first-order cnoidal celerity turns negative.
-  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.01, 0.5, 10.0, kG); }).find("celerity"),
-            std::string::npos);
+  EXPECT_NE(thrown_message([] { make_cnoidal_wave(0.01, 0.5, 10.0, kG); }).find("celerity"), std::string::npos);
 }
 
 TEST(CnoidalWave, ValidityWarningFlagsLowUrsellAndBreaking) {
@@ -258,10 +281,8 @@ TEST(LinearShoaling, ReachesDeepAndShallowWaterLimits) {
 }
 
 TEST(LinearShoaling, RejectsNonPositiveInputs) {
-  EXPECT_NE(thrown_message([] { shoal_offshore_height(-0.1, 1.0, 0.2, kG); }).find("H0"),
-            std::string::npos);
-  EXPECT_NE(thrown_message([] { linear_wavelength(1.0, 0.0, kG); }).find("depth"),
-            std::string::npos);
+  EXPECT_NE(thrown_message([] { shoal_offshore_height(-0.1, 1.0, 0.2, kG); }).find("H0"), std::string::npos);
+  EXPECT_NE(thrown_message([] { linear_wavelength(1.0, 0.0, kG); }).find("depth"), std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -329,13 +350,10 @@ TEST(SolitaryWave, ClosedFormSolvesPistonEquation) {
 }
 
 TEST(SolitaryWave, RejectsNonPositiveInputsAndWarnsAboveBreaking) {
-  EXPECT_NE(thrown_message([] { make_solitary_wave(0.0, 0.3, kG); }).find("height"),
-            std::string::npos);
-  EXPECT_NE(thrown_message([] { make_solitary_wave(0.1, -0.3, kG); }).find("depth"),
-            std::string::npos);
+  EXPECT_NE(thrown_message([] { make_solitary_wave(0.0, 0.3, kG); }).find("height"), std::string::npos);
+  EXPECT_NE(thrown_message([] { make_solitary_wave(0.1, -0.3, kG); }).find("depth"), std::string::npos);
   EXPECT_EQ(validity_warning(make_solitary_wave(0.15, 0.3, kG)), "");
-  EXPECT_NE(validity_warning(make_solitary_wave(0.27, 0.3, kG)).find("breaking"),
-            std::string::npos);
+  EXPECT_NE(validity_warning(make_solitary_wave(0.27, 0.3, kG)).find("breaking"), std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -414,7 +432,7 @@ TEST(PistonWavemaker, RampStartsPaddleFromRest) {
   EXPECT_EQ(ramped.velocity(0.0), 0.0);
   EXPECT_EQ(ramped.velocity(-0.5), 0.0);
   // Ramp factor 1/2 halfway through the ramp, 1 after it.
-  const CnoidalWave& w = *ramped.cnoidal_wave();
+  const CnoidalWave &w = *ramped.cnoidal_wave();
   EXPECT_DOUBLE_EQ(ramped.velocity(1.0), 0.5 * velocity(w, ramped.position(1.0), 1.0));
   EXPECT_DOUBLE_EQ(ramped.velocity(2.5), velocity(w, ramped.position(2.5), 2.5));
   // Without a ramp the paddle starts under the crest at the crest velocity.
@@ -445,16 +463,11 @@ TEST(PistonWavemaker, ParsesTheoryNamesAndRejectsBadSettings) {
     EXPECT_EQ(parse_wave_theory(to_string(k)), k);
   }
   EXPECT_THROW(parse_wave_theory("stokes"), std::invalid_argument);
-  EXPECT_NE(thrown_message([] {
-              PistonWavemaker(WaveTheory::kCnoidal, 0.09, 1.0, 0.15, kG, -1.0);
-            }).find("ramp"),
+  EXPECT_NE(thrown_message([] { PistonWavemaker(WaveTheory::kCnoidal, 0.09, 1.0, 0.15, kG, -1.0); }).find("ramp"),
             std::string::npos);
-  EXPECT_NE(thrown_message([] {
-              PistonWavemaker(WaveTheory::kCnoidal, 0.09, 1.0, 0.15, kG, 2.0, 4);
-            }).find("substeps"),
+  EXPECT_NE(thrown_message([] { PistonWavemaker(WaveTheory::kCnoidal, 0.09, 1.0, 0.15, kG, 2.0, 4); }).find("substeps"),
             std::string::npos);
-  EXPECT_NE(thrown_message([] { PistonWavemaker(WaveTheory::kCnoidal, 0.09, 0.0, 0.15, kG); })
-                .find("period"),
+  EXPECT_NE(thrown_message([] { PistonWavemaker(WaveTheory::kCnoidal, 0.09, 0.0, 0.15, kG); }).find("period"),
             std::string::npos);
 }
 
