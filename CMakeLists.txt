@@ -20,6 +20,9 @@ add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno> $<$<COMPILE_LANGU
 
 option(MPSFLUME_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPSFLUME_WERROR "Treat warnings as errors" OFF)
+# clang-tidy on every source of the core library as it compiles (.clang-tidy holds the
+# checks); off by default, since it doubles the build time.
+option(MPSFLUME_CLANG_TIDY "Run clang-tidy (.clang-tidy) on src/ while compiling" OFF)
 # The fuzz test's number of mutated case files; the sanitizer build runs fewer (each run is
 # several times slower there).
 set(MPSFLUME_FUZZ_COUNT 200 CACHE STRING "Mutated case files run by the fuzz test")
@@ -46,6 +49,10 @@ file(GLOB_RECURSE MPSFLUME_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c
 list(FILTER MPSFLUME_SOURCES EXCLUDE REGEX ".*/src/main\\.cpp$")
 
 add_library(mpsflume_core STATIC ${MPSFLUME_SOURCES})
+if(MPSFLUME_CLANG_TIDY)
+  find_program(CLANG_TIDY_EXE NAMES clang-tidy clang-tidy-14 REQUIRED)
+  set_target_properties(mpsflume_core PROPERTIES CXX_CLANG_TIDY "${CLANG_TIDY_EXE}")
+endif()
 target_include_directories(mpsflume_core PUBLIC ${CMAKE_SOURCE_DIR}/src ${METIS_INCLUDE_DIR})
 target_include_directories(mpsflume_core SYSTEM PUBLIC ${HYPRE_INCLUDE_DIR})
 target_link_libraries(mpsflume_core PUBLIC MPI::MPI_CXX PkgConfig::PETSC PkgConfig::HDF5MPI
@@ -62,6 +69,15 @@ if(MPSFLUME_SANITIZE)
   target_compile_options(mpsflume_core PUBLIC -fsanitize=address,undefined -fno-sanitize-recover=undefined
                          -fno-omit-frame-pointer)
   target_link_options(mpsflume_core PUBLIC -fsanitize=address,undefined)
+endif()
+
+# `cmake --build build --target format` applies .clang-format to src/ and tests/ C++.
+find_program(CLANG_FORMAT_EXE NAMES clang-format clang-format-14)
+if(CLANG_FORMAT_EXE)
+  file(GLOB_RECURSE MPSFLUME_FORMATTED CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp ${CMAKE_SOURCE_DIR}/src/*.hpp
+       ${CMAKE_SOURCE_DIR}/tests/*.cpp ${CMAKE_SOURCE_DIR}/tests/*.hpp)
+  add_custom_target(format COMMAND ${CLANG_FORMAT_EXE} -i ${MPSFLUME_FORMATTED} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                    COMMENT "clang-format -i on src/ and tests/")
 endif()
 
 add_executable(mpsflume src/main.cpp)

@@ -45,7 +45,7 @@ std::string keys_with_value(const std::string &value, const std::vector<std::pai
     while (!match && std::getline(entries, entry, ',')) match = entry == value;
     if (!match) continue;
     if (!keys.empty()) keys += " or ";
-    keys += "-" + key + " = " + v;
+    keys.append("-").append(key).append(" = ").append(v);
   }
   return keys;
 }

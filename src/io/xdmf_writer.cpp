@@ -44,8 +44,7 @@ const char *xdmf_number_type(FieldType t) {
   switch (t) {
     case FieldType::kFloat64:
       return "Float";
-    case FieldType::kInt32:
-      return "Int";
+    case FieldType::kInt32:  // the precision tells 4 from 8 bytes
     case FieldType::kInt64:
       return "Int";
     case FieldType::kUInt8:
