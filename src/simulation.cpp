@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 
 #include <sys/resource.h>
 
 #include "boundary/damping_zone.hpp"
-#include "boundary/pressure_probes.hpp"
 #include "boundary/surface_gauges.hpp"
 #include "boundary/wall_putback.hpp"
 #include "cases/drop_case.hpp"
@@ -23,6 +21,7 @@
 #include "io/hdf5_particles.hpp"
 #include "io/run_summary.hpp"
 #include "io/xdmf_writer.hpp"
+#include "monitors/make_monitors.hpp"
 #include "mps/collision_model.hpp"
 #include "mps/corrector.hpp"
 #include "mps/dynamic_stabilization.hpp"
@@ -73,51 +72,16 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
   PetscCall(read_drop_params(comm, mps_, case_type_ == "drop", drop_));
   PetscCall(read_standing_wave_params(comm, case_type_ == "standing_wave", tank_, mps_.gravity, standing_wave_));
   {
-    PetscReal xs[256] = {};  // -help prints the first entry
-    PetscInt n_gauges = 256;
-    PetscBool gauges_set = PETSC_FALSE;
-    PetscReal probe_xy[512] = {};
-    PetscInt n_probe_values = 512;
-    PetscBool probes_set = PETSC_FALSE;
+    // Each monitor reads its own keys, in the order of make_monitors.cpp's list.
+    monitors_ = make_monitors();
     PetscOptionsBegin(comm, nullptr, "Probes", nullptr);
-    PetscCall(PetscOptionsRealArray(
-        "-gauge_x",
-        "Comma-separated x positions of free-surface gauges [m], at least -gauge_window from the paddle at rest, the flume's end and a tank's walls (flume, tank and standing_wave cases), default none",
-        nullptr, xs, &n_gauges, &gauges_set));
-    const char *readings[] = {"fluid_fraction", "column_volume", "top_particle", "all"};
-    PetscCall(PetscOptionsEList(
-        "-gauge_reading",
-        "What gauges.csv reads: fluid_fraction (the level where the interpolated fluid fraction falls through 1/2: the surface where it stands), column_volume (the water under that level counted as d0 x d0 cells over the window: the mass present), top_particle (the highest particle of the column, + d0/2), or all (fluid_fraction, and the other two into gauges_column_volume.csv and gauges_top_particle.csv) [-]",
-        nullptr, readings, 4, readings[gauge_reading_], &gauge_reading_, nullptr));
-    PetscCall(PetscOptionsReal(
-        "-gauge_window",
-        "Radius of the fluid-fraction gauge's window, in x and in y [d0], 2 to 10 (even multiples read a lattice exactly)",
-        nullptr, gauge_window_, &gauge_window_, nullptr));
-    PetscCall(options_int(
-        PetscOptionsObject, "-runup_body_layers",
-        "Particles a bin of the slope d0 wide needs to count as the water body whose end is runup.csv's shoreline [-], 1 to 10",
-        nullptr, runup_body_layers_, &runup_body_layers_, nullptr));
-    PetscCall(PetscOptionsRealArray(
-        "-pressure_probe",
-        "Points x1,y1,x2,y2,... where pressure_probes.csv records the fluid's kernel-weighted pressure [m], pairs inside the domain, at most 256 (any case), default none",
-        nullptr, probe_xy, &n_probe_values, &probes_set));
+    for (const auto &m : monitors_) PetscCall(m->read_options(PetscOptionsObject));
     PetscCall(PetscOptionsReal(
         "-probe_interval", "Simulated time between probe samples (gauges, runup, breaker, pressure probes) [s], > 0",
         nullptr, probe_interval_, &probe_interval_, nullptr));
     PetscCall(PetscOptionsBool("-wall_reflection",
                                "Put fluid particles that cross the flume's bed or paddle surface back on it [bool]",
                                nullptr, wall_reflection_, &wall_reflection_, nullptr));
-    PetscCall(PetscOptionsReal("-breaker_cell", "Cell side of the breaker-detection grid [d0], 1 <= cell <= 10",
-                               nullptr, breaker_cell_, &breaker_cell_, nullptr));
-    PetscCall(PetscOptionsReal("-breaker_window", "Longest time from a jet's emission to its touchdown [s], > 0",
-                               nullptr, breaker_window_, &breaker_window_, nullptr));
-    PetscCall(options_int(PetscOptionsObject, "-breaker_min_cells",
-                          "Covered-air cells for a jet, and enclosed-air cells for its touchdown [-], >= 1", nullptr,
-                          breaker_min_cells_, &breaker_min_cells_, nullptr));
-    PetscCall(options_int(
-        PetscOptionsObject, "-breaker_pocket_probes",
-        "Consecutive probes with an enclosed pocket of any size ahead of the jet that also count as its touchdown [-], 0 (off) to 100",
-        nullptr, breaker_pocket_probes_, &breaker_pocket_probes_, nullptr));
     const char *escape_names[] = {"stop", "remove"};
     PetscInt escape = 0;
     PetscCall(PetscOptionsEList(
@@ -126,29 +90,9 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
         nullptr, escape_names, 2, escape_names[0], &escape, nullptr));
     escape_policy_ = escape == 1 ? EscapePolicy::kRemove : EscapePolicy::kStop;
     PetscOptionsEnd();
-    if (gauges_set) gauge_x_.assign(xs, xs + n_gauges);
-    PetscCheck(!probes_set || (n_probe_values > 0 && n_probe_values % 2 == 0), comm, PETSC_ERR_ARG_SIZ,
-               "Option -pressure_probe takes pairs of coordinates x1,y1,x2,y2,... [m]; %d value(s) given",
-               static_cast<int>(n_probe_values));
-    for (PetscInt k = 0; probes_set && k < n_probe_values; ++k)
-      PetscCheck(std::isfinite(probe_xy[k]), comm, PETSC_ERR_ARG_OUTOFRANGE,
-                 "Option -pressure_probe: value %d is %g, not a finite coordinate [m]", static_cast<int>(k + 1),
-                 (double)probe_xy[k]);
-    if (probes_set) pressure_probe_xy_.assign(probe_xy, probe_xy + n_probe_values);
+    for (const auto &m : monitors_) PetscCall(m->check_options(comm));
     MPSFLUME_CHECK_RANGE(comm, probe_interval_ > 0 && std::isfinite(probe_interval_), "-probe_interval",
                          probe_interval_, "probe_interval > 0");
-    MPSFLUME_CHECK_RANGE(comm, gauge_window_ >= 2 && gauge_window_ <= 10, "-gauge_window", gauge_window_,
-                         "2 <= gauge_window <= 10");
-    MPSFLUME_CHECK_RANGE(comm, runup_body_layers_ >= 1 && runup_body_layers_ <= 10, "-runup_body_layers",
-                         runup_body_layers_, "1 <= runup_body_layers <= 10");
-    MPSFLUME_CHECK_RANGE(comm, breaker_cell_ >= 1 && breaker_cell_ <= 10, "-breaker_cell", breaker_cell_,
-                         "1 <= breaker_cell <= 10");
-    MPSFLUME_CHECK_RANGE(comm, breaker_window_ > 0 && std::isfinite(breaker_window_), "-breaker_window",
-                         breaker_window_, "breaker_window > 0");
-    MPSFLUME_CHECK_RANGE(comm, breaker_min_cells_ >= 1, "-breaker_min_cells", breaker_min_cells_,
-                         "breaker_min_cells >= 1");
-    MPSFLUME_CHECK_RANGE(comm, breaker_pocket_probes_ >= 0 && breaker_pocket_probes_ <= 100, "-breaker_pocket_probes",
-                         breaker_pocket_probes_, "0 <= breaker_pocket_probes <= 100");
   }
   c_ = make_mps_constants(mps_);
   ppe_source_ = ppe_source_function(mps_.ppe_source);
@@ -186,18 +130,7 @@ PetscErrorCode Simulation::initialize() {
   if (!ckpt_.restart.empty()) PetscCall(read_restart_file(restored, &same_layout));
   if (case_type_ == "flume") {
     PetscCall(build_flume_case(comm_, flume_, walls_, mps_, p_, geometry_, layout_));
-    const double margin = gauge_window_ * mps_.d0;
-    for (double x : gauge_x_)
-      PetscCheck(x >= layout_.x_paddle + margin && x <= layout_.x_end - margin, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-                 "Option -gauge_x: gauge at x = %g m is outside the flume, %g m to %g m (the paddle at rest and the "
-                 "end wall, each less -gauge_window %g d0)",
-                 x, layout_.x_paddle + margin, layout_.x_end - margin, gauge_window_);
-    for (double x : gauge_x_) gauge_floor_.push_back(layout_.impermeable_y(x));
-    still_level_ = layout_.depth;
     PetscCall(mark_permeable_owned());
-    if (layout_.crest) overtopping_.setup(layout_.x_crest_land, mps_.d0);
-    breaker_.setup(layout_, geometry_.box.ymax, breaker_cell_ * mps_.d0, breaker_min_cells_, breaker_window_,
-                   breaker_pocket_probes_);
     if (wave_.type == "irregular") {
       PetscCall(make_irregular_wavemaker(comm_, wave_, layout_.depth, mps_.gravity, time_.end_time,
                                          flume_.paddle_clearance, &wavemaker_, &wave_height_local_));
@@ -232,30 +165,7 @@ PetscErrorCode Simulation::initialize() {
         describe(standing_wave_, standing_wave_theory(length, depth, standing_wave_.mode, mps_.gravity), depth)
             .c_str()));
   }
-  if (case_type_ == "tank" || case_type_ == "standing_wave") {
-    // The tank's inner walls are x = 0 and x = nx d0, its floor y = 0, its still water
-    // round(depth / d0) rows (tank_case.cpp).
-    const double d0 = mps_.d0, width = std::llround(tank_.tank_width / d0) * d0, margin = gauge_window_ * d0;
-    for (double x : gauge_x_)
-      PetscCheck(x >= margin && x <= width - margin, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-                 "Option -gauge_x: gauge at x = %g m is outside the tank, %g m to %g m (its walls less -gauge_window "
-                 "%g d0)",
-                 x, margin, width - margin, gauge_window_);
-    gauge_floor_.assign(gauge_x_.size(), 0.0);
-    still_level_ = std::llround(tank_.water_depth / d0) * d0;
-  } else if (case_type_ != "flume") {
-    PetscCheck(gauge_x_.empty(), comm_, PETSC_ERR_ARG_WRONG,
-               "Option -gauge_x: gauges need still water to measure from: cases flume, tank and standing_wave; this "
-               "is -case %s",
-               case_type_.c_str());
-  }
-  for (std::size_t k = 0; k < pressure_probe_xy_.size() / 2; ++k) {
-    const double x = pressure_probe_xy_[2 * k], y = pressure_probe_xy_[2 * k + 1];
-    const DomainBox &b = geometry_.box;
-    PetscCheck(b.contains(x, y), comm_, PETSC_ERR_ARG_OUTOFRANGE,
-               "Option -pressure_probe: point (%g, %g) m is outside the domain, x %g to %g m, y %g to %g m", x, y,
-               b.xmin, b.xmax, b.ymin, b.ymax);
-  }
+  PetscCall(setup_monitors());
   // A restart continues from the checkpoint's positions, which already carry the nudge.
   if (ckpt_.restart.empty())
     perturb_fluid_positions(p_, mps_.perturb_positions, static_cast<std::uint64_t>(mps_.perturb_seed));
@@ -597,73 +507,41 @@ PetscErrorCode Simulation::mark_permeable_owned() {
   PetscFunctionReturn(0);
 }
 
+PetscErrorCode Simulation::setup_monitors() {
+  PetscFunctionBeginUser;
+  MonitorContext ctx;
+  ctx.comm = comm_;
+  ctx.rank = rank_;
+  ctx.case_type = case_type_;
+  ctx.particles = &p_;
+  ctx.mps = &mps_;
+  ctx.constants = &c_;
+  ctx.geometry = &geometry_;
+  ctx.layout = case_type_ == "flume" ? &layout_ : nullptr;
+  ctx.tank = &tank_;
+  MonitorList active;
+  for (auto &m : monitors_) {
+    for (const std::string &name : m->file_names()) monitor_files_.push_back(name);
+    bool is_active = false;
+    PetscCall(m->setup(ctx, &is_active));
+    // Before any series is opened: a checkpoint that lacks a monitor's state changes no file.
+    if (is_active && !ckpt_.restart.empty()) PetscCall(m->restore_state(restart_state_.monitors, ckpt_.restart));
+    if (is_active) active.push_back(std::move(m));
+  }
+  monitors_ = std::move(active);
+  PetscFunctionReturn(0);
+}
+
 PetscErrorCode Simulation::record_probes() {
   PetscFunctionBeginUser;
-  const bool flume = case_type_ == "flume";
-  if ((!flume && pressure_probe_xy_.empty() && gauge_x_.empty()) || t_ + 1e-12 < next_probe_) PetscFunctionReturn(0);
+  if (monitors_.empty() || t_ + 1e-12 < next_probe_) PetscFunctionReturn(0);
   next_probe_ = advance_schedule(next_probe_, probe_interval_, t_ + 1e-12);
-  PetscCall(record_pressure_probes());
-  if (!gauge_x_.empty()) {
-    std::vector<double> row(1 + gauge_x_.size());
-    const auto write_row = [&](CsvTable &table, const std::vector<double> &level) -> PetscErrorCode {
-      row[0] = t_;
-      for (std::size_t k = 0; k < level.size(); ++k) row[k + 1] = level[k] - still_level_;
-      return table.append(row);
-    };
-    // 0 fluid_fraction, 1 column_volume, 2 top_particle, 3 all (-gauge_reading).
-    if (gauge_reading_ != 2) {
-      const bool column = gauge_reading_ == 1 || gauge_reading_ == 3;
-      PetscCall(measure_water_level(comm_, p_, gauge_x_, gauge_floor_, mps_.d0, gauge_window_ * mps_.d0, gauge_eta_,
-                                    column ? &gauge_column_eta_ : nullptr));
-      if (column) PetscCall(write_row(gauge_reading_ == 1 ? gauge_csv_ : gauge_column_csv_, gauge_column_eta_));
-      if (gauge_reading_ != 1) PetscCall(write_row(gauge_csv_, gauge_eta_));
-    }
-    if (gauge_reading_ >= 2) {
-      PetscCall(measure_surface_elevation(comm_, p_, gauge_x_, mps_.d0, gauge_top_eta_, flume ? &layout_ : nullptr));
-      PetscCall(write_row(gauge_reading_ == 2 ? gauge_csv_ : gauge_top_csv_, gauge_top_eta_));
-    }
-  }
-  if (!flume) PetscFunctionReturn(0);
+  const MonitorSample sample{t_, wavemaker_ ? paddle_position(t_) : 0.0};
+  for (const auto &m : monitors_) PetscCall(m->sample(sample));
   // Open only with an absorber, and so only with a wavemaker_ to read.
   if (paddle_csv_.is_open())
     PetscCall(paddle_csv_.append(
         {t_, paddle_position(t_), wavemaker_->position(t_), paddle_eta_measured_, paddle_eta_target_}));
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
-  Shoreline shore{nan, nan, nan, nan};
-  if (layout_.slope > 0)
-    PetscCall(measure_shoreline(comm_, p_, layout_, mps_.d0, static_cast<int>(runup_body_layers_), &shore));
-  // Water on a crest is overtopping, not runup: the runup reaches at most the crest.
-  if (layout_.crest) {
-    shore.body_y = std::min(shore.body_y, layout_.crest_y);
-    shore.film_y = std::min(shore.film_y, layout_.crest_y);
-  }
-  const double r = shore.body_y - layout_.depth;
-  if (std::isfinite(r) && r > max_runup_) {
-    max_runup_ = r;
-    max_runup_time_ = t_;
-    max_runup_x_ = shore.body_x;
-  }
-  PetscCall(
-      runup_csv_.append({t_, shore.body_x, shore.body_y, r, shore.film_x, shore.film_y, shore.film_y - layout_.depth}));
-  if (layout_.crest) {
-    const double q = overtopping_.sample(t_);
-    PetscCall(overtopping_csv_.append({t_, overtopping_.volume_per_width(), q}));
-  }
-  BreakerObservation b;
-  PetscCall(breaker_.observe(comm_, p_, t_, wavemaker_ ? paddle_position(t_) : 0.0, &b));
-  PetscCall(breaker_csv_.append({t_, static_cast<double>(b.covered_air_cells), b.tip_x, b.tip_y,
-                                 static_cast<double>(b.pocket_cells), b.pocket_front_x, b.pocket_y,
-                                 static_cast<double>(b.splash_particles), static_cast<double>(b.body_cells)}));
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode Simulation::record_pressure_probes() {
-  PetscFunctionBeginUser;
-  if (pressure_probe_xy_.empty()) PetscFunctionReturn(0);
-  PetscCall(measure_pressure_probes(comm_, p_, pressure_probe_xy_, c_.re_density, probe_pressure_));
-  std::vector<double> row(1, t_);
-  row.insert(row.end(), probe_pressure_.begin(), probe_pressure_.end());
-  PetscCall(pressure_probe_csv_.append(row));
   PetscFunctionReturn(0);
 }
 
@@ -834,7 +712,7 @@ PetscErrorCode Simulation::remove_escaped() {
   if (escaped_step_.empty()) PetscFunctionReturn(0);
   escaped_this_step_ = static_cast<std::int64_t>(escaped_step_.size());
   escaped_.removed += escaped_this_step_;
-  if (layout_.crest) overtopping_.add(escaped_step_, t_);
+  for (const auto &m : monitors_) m->removed(escaped_step_, t_);
   for (const EscapedParticle &e : escaped_step_) {
     if (escaped_.first.size() >= EscapeRecord::kFirstKept) break;
     escaped_.first.push_back(e);
@@ -933,9 +811,8 @@ PetscErrorCode Simulation::prepare_output_dir() {
         const std::string name = entry.path().filename().string();
         if (((name.rfind("step_", 0) == 0 || name.rfind("checkpoint_", 0) == 0) && entry.path().extension() == ".h5") ||
             name == "particles.xmf" || name == "summary.json" || name == "step_log.csv" ||
-            name == "diagnostic_final.h5" || name == "runup.csv" || name == "gauges.csv" ||
-            name == "gauges_top_particle.csv" || name == "gauges_column_volume.csv" || name == "breaker.csv" ||
-            name == "pressure_probes.csv" || name == "overtopping.csv" || name == "paddle.csv")
+            name == "diagnostic_final.h5" || name == "paddle.csv" ||
+            std::find(monitor_files_.begin(), monitor_files_.end(), name) != monitor_files_.end())
           fs::remove(entry.path(), ec);
       }
     }
@@ -1059,12 +936,7 @@ PetscErrorCode Simulation::write_summary() {
   if (case_type_ == "flume") {
     RunSummary::Flume &fl = s.flume.emplace();
     fl.layout = layout_;
-    if (max_runup_ > -1e299) fl.max_runup = RunSummary::MaxRunup{max_runup_, max_runup_time_, max_runup_x_};
-    fl.breaker = {breaker_.events(), breaker_.cell(), breaker_window_, breaker_.min_cells(), breaker_.pocket_probes()};
     fl.wall_reflections = reflections;
-    if (layout_.crest)
-      fl.overtopping = RunSummary::Overtopping{overtopping_.state(), overtopping_.volume_per_width(),
-                                               overtopping_.mean_discharge(t_)};
     if (absorber_) {
       fl.absorption = absorption_;
       fl.paddle_final_correction = absorber_->displacement();
@@ -1080,10 +952,7 @@ PetscErrorCode Simulation::write_summary() {
     s.standing_wave = RunSummary::StandingWave{standing_wave_, length, depth,
                                                standing_wave_theory(length, depth, standing_wave_.mode, mps_.gravity)};
   }
-  if (!gauge_x_.empty())
-    s.gauges = RunSummary::Gauges{
-        gauge_x_, gauge_reading_ == 1 ? "column_volume" : (gauge_reading_ == 2 ? "top_particle" : "fluid_fraction"),
-        gauge_window_, still_level_};
+  for (const auto &m : monitors_) m->summarize(s, t_);
   s.balance_threshold = decomp_params_.balance_threshold;
   s.rebalances = decomp_.stats().history;
 
@@ -1091,9 +960,9 @@ PetscErrorCode Simulation::write_summary() {
   // ends the run with the same error on every rank.
   PetscErrorCode written = 0;
   if (rank_ == 0) {
-    for (CsvTable *table : {&step_log_, &runup_csv_, &gauge_csv_, &gauge_top_csv_, &gauge_column_csv_, &breaker_csv_,
-                            &pressure_probe_csv_, &overtopping_csv_, &paddle_csv_})
-      table->flush();
+    for (CsvTable *table : {&step_log_, &paddle_csv_}) table->flush();
+    for (const auto &m : monitors_)
+      for (const MonitorSeries &series : m->series()) series.table->flush();
     written = write_run_summary(out_.output_dir, s);
   }
   int failed = -1;

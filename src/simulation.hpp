@@ -8,9 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "boundary/breaker_detector.hpp"
 #include "boundary/escaped_particles.hpp"
-#include "boundary/overtopping.hpp"
 #include "cases/case_builder.hpp"
 #include "cases/drop_case.hpp"
 #include "cases/flume_case.hpp"
@@ -20,6 +18,7 @@
 #include "core/particles.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_table.hpp"
+#include "monitors/monitor.hpp"
 #include "mps/cell_order.hpp"
 #include "mps/free_surface.hpp"
 #include "mps/neighbor_grid.hpp"
@@ -114,8 +113,10 @@ class Simulation {
   // -paddle_absorption linear: the elevation at the paddle after a step, into the absorber.
   PetscErrorCode observe_paddle_elevation();
   PetscErrorCode mark_permeable_owned();
+  // Collective. The monitors (monitors/monitor.hpp) once the case is built: those with
+  // nothing to record in this run are dropped; a restarted run's take their state back.
+  PetscErrorCode setup_monitors();
   PetscErrorCode record_probes();
-  PetscErrorCode record_pressure_probes();
 
   PetscErrorCode prepare_output_dir();
   // The CSV series open on rank 0 only (the other ranks' tables take rows as no-ops), afresh or,
@@ -156,39 +157,17 @@ class Simulation {
   std::vector<double> paddle_gauge_x_, paddle_gauge_eta_;
   double paddle_eta_measured_ = 0.0, paddle_eta_target_ = 0.0;  // at the last observation (m)
   CsvTable paddle_csv_;
-  std::vector<double> gauge_x_;
-  std::vector<double> gauge_eta_, gauge_top_eta_;
-  std::vector<double> gauge_floor_;  // the impermeable bottom under each gauge (m)
-  double still_level_ = 0.0;         // still-water y that gauges.csv subtracts (m)
-  // -gauge_reading: gauges.csv from the fluid fraction (0), the column's volume (1) or the top
-  // particle (2); 3 (all) writes the fraction there and the other two into
-  // gauges_column_volume.csv and gauges_top_particle.csv.
-  PetscInt gauge_reading_ = 0;
-  std::vector<double> gauge_column_eta_;
-  double gauge_window_ = 2.0;       // -gauge_window, the fraction's window radius [d0]
-  PetscInt runup_body_layers_ = 2;  // -runup_body_layers
-  CsvTable gauge_top_csv_, gauge_column_csv_;
-  std::vector<double> pressure_probe_xy_;  // x1, y1, x2, y2, ... (m)
-  std::vector<double> probe_pressure_;     // the last sample of each pressure probe (Pa)
-  CsvTable pressure_probe_csv_;
+  // Every -probe_interval of simulated time the monitors sample (and paddle.csv takes a row).
   double probe_interval_ = 0.01, next_probe_ = 0.0;
-  double max_runup_ = -1e300, max_runup_time_ = 0.0, max_runup_x_ = 0.0;
-  CsvTable gauge_csv_, runup_csv_, breaker_csv_;
-  BreakerDetector breaker_;
   PetscBool wall_reflection_ = PETSC_TRUE;
   std::int64_t wall_reflections_ = 0;  // owned particles put back, summed over steps
-  double breaker_cell_ = 2.0;
-  PetscInt breaker_min_cells_ = 3;
-  // Three probes (0.03 s at the default interval): a trapped pocket lasts about 0.1 s at
-  // the paper's spacing, a flicker of one probe does not count.
-  PetscInt breaker_pocket_probes_ = 3;
-  double breaker_window_ = 1.0;
   EscapePolicy escape_policy_ = EscapePolicy::kStop;
   EscapeRecord escaped_;                // global: the same on every rank
   std::int64_t escaped_this_step_ = 0;  // global
   std::vector<EscapedParticle> escaped_local_, escaped_step_;
-  OvertoppingMeter overtopping_;  // flume with a crest only
-  CsvTable overtopping_csv_;
+  // From make_monitors(), read in read_options; after set-up only those this run has.
+  MonitorList monitors_;
+  std::vector<std::string> monitor_files_;  // every file any monitor may write (-output_overwrite)
   MpsConstants c_;
   // The Poisson source of -ppe_source, chosen once in read_options, and what it reads.
   PpeSourceFunction ppe_source_ = nullptr;

@@ -44,60 +44,15 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
                             {"potential_energy", g9},
                             {"escaped", count}},
                            at(r.step_log_bytes)));
-  if (!gauge_x_.empty()) {
-    std::vector<CsvColumn> columns{{"time", fixed6}};
-    char name[64];
-    for (double x : gauge_x_) {
-      snprintf(name, sizeof name, "eta_x%.4g", x);
-      columns.push_back({name, g6});
-    }
-    PetscCall(gauge_csv_.open(dir / "gauges.csv", columns, at(r.gauges_bytes)));
-    if (gauge_reading_ == 3) {
-      PetscCall(gauge_top_csv_.open(dir / "gauges_top_particle.csv", columns, at(r.gauges_top_bytes)));
-      PetscCall(gauge_column_csv_.open(dir / "gauges_column_volume.csv", columns, at(r.gauges_column_bytes)));
-    }
-  }
-  if (case_type_ == "flume") {
-    // shoreline_*: the water body's end (-runup_body_layers deep); film_*: the tip of any
-    // water on the bed, a film stranded by the backwash included.
-    PetscCall(runup_csv_.open(dir / "runup.csv",
-                              {{"time", fixed6},
-                               {"shoreline_x", g6},
-                               {"shoreline_y", g6},
-                               {"runup", g6},
-                               {"film_x", g6},
-                               {"film_y", g6},
-                               {"film_runup", g6}},
-                              at(r.runup_bytes)));
-    PetscCall(breaker_csv_.open(dir / "breaker.csv",
-                                {{"time", fixed6},
-                                 {"covered_air_cells", count},
-                                 {"jet_tip_x", g6},
-                                 {"jet_tip_y", g6},
-                                 {"pocket_cells", count},
-                                 {"pocket_front_x", g6},
-                                 {"pocket_y", g6},
-                                 {"splash_particles", count},
-                                 {"body_cells", count}},
-                                at(r.breaker_bytes)));
-    if (layout_.crest)
-      PetscCall(overtopping_csv_.open(dir / "overtopping.csv",
-                                      {{"time", fixed6}, {"volume_per_width", g9}, {"discharge", g9}},
-                                      at(r.overtopping_bytes)));
-    if (absorber_)
-      PetscCall(paddle_csv_.open(
-          dir / "paddle.csv", {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6}, {"eta_target", g6}},
-          at(r.paddle_bytes)));
-  }
-  if (!pressure_probe_xy_.empty()) {
-    std::vector<CsvColumn> columns{{"time", g9}};
-    char name[96];
-    for (std::size_t k = 0; k < pressure_probe_xy_.size() / 2; ++k) {
-      snprintf(name, sizeof name, "p_x%.4g_y%.4g", pressure_probe_xy_[2 * k], pressure_probe_xy_[2 * k + 1]);
-      columns.push_back({name, g9});
-    }
-    PetscCall(pressure_probe_csv_.open(dir / "pressure_probes.csv", columns, at(r.pressure_probes_bytes)));
-  }
+  if (absorber_)
+    PetscCall(paddle_csv_.open(
+        dir / "paddle.csv", {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6}, {"eta_target", g6}},
+        at(r.paddle_bytes)));
+  // A monitor's series continues at the size its checkpoint holds, afresh without one.
+  for (const auto &m : monitors_)
+    for (MonitorSeries &series : m->series())
+      PetscCall(series.table->open(dir / series.file, series.columns,
+                                   at(state_value_or(r.monitors, series.state_key.c_str(), std::int64_t{-1}))));
   PetscFunctionReturn(0);
 }
 
@@ -148,10 +103,6 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   dt_ = r.dt;
   next_output_ = r.next_output;
   next_probe_ = r.next_probe;
-  max_runup_ = r.max_runup;
-  max_runup_time_ = r.max_runup_time;
-  max_runup_x_ = r.max_runup_x;
-  breaker_.restore(r.breaker);
   if (absorber_) {
     absorber_->restore(
         {r.paddle_error_filtered, r.paddle_error_mean, r.paddle_correction, r.paddle_correction_velocity});
@@ -160,7 +111,6 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   }
   wall_reflections_ = rank_ == 0 ? r.wall_reflections : 0;  // a global sum, counted once
   escaped_ = r.escaped;                                     // global, held by every rank
-  overtopping_.restore(r.overtopping);
   stats_.outputs = static_cast<PetscInt>(r.outputs);
   stats_.ppe_iterations_sum = static_cast<PetscInt>(r.ppe_iterations_sum);
   stats_.ppe_iterations_max = static_cast<PetscInt>(r.ppe_iterations_max);
@@ -209,9 +159,6 @@ RunState Simulation::make_run_state() {
   s.max_speed = stats_.max_speed;
   s.wall_elapsed = MPI_Wtime() - stats_.wall_start;
   s.restarts = restarts_;
-  s.max_runup = max_runup_;
-  s.max_runup_time = max_runup_time_;
-  s.max_runup_x = max_runup_x_;
   s.wavemaker_position = wavemaker_ ? wavemaker_->position(t_) : 0.0;
   if (absorber_) {
     s.paddle_error_filtered = absorber_->state().error_filtered;
@@ -226,18 +173,14 @@ RunState Simulation::make_run_state() {
   s.xdmf_steps = xdmf_->steps();
   if (rank_ == 0) {
     s.step_log_bytes = step_log_.bytes();
-    s.runup_bytes = runup_csv_.bytes();
-    s.gauges_bytes = gauge_csv_.bytes();
-    s.gauges_top_bytes = gauge_top_csv_.bytes();
-    s.gauges_column_bytes = gauge_column_csv_.bytes();
-    s.breaker_bytes = breaker_csv_.bytes();
-    s.pressure_probes_bytes = pressure_probe_csv_.bytes();
-    s.overtopping_bytes = overtopping_csv_.bytes();
     s.paddle_bytes = paddle_csv_.bytes();
   }
   s.escaped = escaped_;
-  s.overtopping = overtopping_.state();
-  s.breaker = breaker_.events();
+  for (const auto &m : monitors_) {
+    m->save_state(s.monitors);
+    for (MonitorSeries &series : m->series())
+      s.monitors.ints[series.state_key] = rank_ == 0 ? series.table->bytes() : -1;
+  }
   return s;
 }
 
@@ -249,15 +192,14 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   // Attributes must be written with the same value on every rank: rank 0's clock and file
   // sizes are the ones that count.
   double wall = s.wall_elapsed;
-  std::int64_t *const sizes[] = {&s.step_log_bytes,        &s.runup_bytes,         &s.gauges_bytes,
-                                 &s.gauges_top_bytes,      &s.gauges_column_bytes, &s.breaker_bytes,
-                                 &s.pressure_probes_bytes, &s.overtopping_bytes,   &s.paddle_bytes};
-  constexpr int n_sizes = sizeof(sizes) / sizeof(sizes[0]);
-  std::int64_t bytes[n_sizes];
-  for (int k = 0; k < n_sizes; ++k) bytes[k] = *sizes[k];
+  std::vector<std::int64_t *> sizes{&s.step_log_bytes, &s.paddle_bytes};
+  for (const auto &m : monitors_)
+    for (const MonitorSeries &series : m->series()) sizes.push_back(&s.monitors.ints[series.state_key]);
+  std::vector<std::int64_t> bytes;
+  for (std::int64_t *size : sizes) bytes.push_back(*size);
   PetscCallMPI(MPI_Bcast(&wall, 1, MPI_DOUBLE, 0, comm_));
-  PetscCallMPI(MPI_Bcast(bytes, n_sizes, MPI_INT64_T, 0, comm_));
-  for (int k = 0; k < n_sizes; ++k) *sizes[k] = bytes[k];
+  PetscCallMPI(MPI_Bcast(bytes.data(), static_cast<int>(bytes.size()), MPI_INT64_T, 0, comm_));
+  for (std::size_t k = 0; k < sizes.size(); ++k) *sizes[k] = bytes[k];
   PetscCallMPI(MPI_Allreduce(&wall_reflections_, &s.wall_reflections, 1, MPI_INT64_T, MPI_SUM, comm_));
   s.wall_elapsed = wall;
   PetscCall(write_checkpoint(comm_, out_.output_dir, p_, s, options_text_, 2, &last_checkpoint_));

@@ -35,8 +35,9 @@ PetscErrorCode Simulation::stop_with_diagnostic(PetscErrorCode code, const std::
   }
   PetscCall(PetscSynchronizedFlush(comm_, PETSC_STDERR));
   // The rows of the series so far are complete and readable whatever happens next.
-  for (CsvTable *table : {&step_log_, &gauge_csv_, &gauge_top_csv_, &gauge_column_csv_, &runup_csv_, &breaker_csv_})
-    table->flush();
+  step_log_.flush();
+  for (const auto &m : monitors_)
+    for (const MonitorSeries &series : m->series()) series.table->flush();
   const std::string diag = (fs::path(out_.output_dir) / "diagnostic_final.h5").string();
   // A failure to write the diagnostic is reported by the error handler; the run's own cause
   // is still the error it ends with.

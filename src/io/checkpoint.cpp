@@ -42,23 +42,9 @@ H5State to_h5(const RunState &s) {
             {"last_ppe_iterations", s.last_ppe_iterations},
             {"restarts", s.restarts},
             {"step_log_bytes", s.step_log_bytes},
-            {"runup_bytes", s.runup_bytes},
-            {"gauges_bytes", s.gauges_bytes},
-            {"gauges_top_bytes", s.gauges_top_bytes},
-            {"gauges_column_bytes", s.gauges_column_bytes},
-            {"breaker_bytes", s.breaker_bytes},
-            {"pressure_probes_bytes", s.pressure_probes_bytes},
             {"paddle_bytes", s.paddle_bytes},
             {"wall_reflections", s.wall_reflections},
             {"escaped_removed", s.escaped.removed},
-            {"overtopping_particles", s.overtopping.particles},
-            {"overtopping_sample_particles", s.overtopping.sample_particles},
-            {"overtopping_bytes", s.overtopping_bytes},
-            {"breaker_jet", s.breaker.jet ? 1 : 0},
-            {"breaker_touchdown", s.breaker.touchdown ? 1 : 0},
-            {"breaker_first_jet", s.breaker.first_jet ? 1 : 0},
-            {"breaker_max_splash_particles", s.breaker.max_splash_particles},
-            {"breaker_pocket_run", s.breaker.pocket_run},
             {"ranks", s.ranks},
             {"repartitions", static_cast<std::int64_t>(s.decomposition.repartitions)},
             {"moved_global", s.decomposition.moved_global}};
@@ -69,9 +55,6 @@ H5State to_h5(const RunState &s) {
              {"next_checkpoint", s.next_checkpoint},
              {"max_speed", s.max_speed},
              {"wall_elapsed", s.wall_elapsed},
-             {"max_runup", s.max_runup},
-             {"max_runup_time", s.max_runup_time},
-             {"max_runup_x", s.max_runup_x},
              {"wavemaker_position", s.wavemaker_position},
              {"paddle_error_filtered", s.paddle_error_filtered},
              {"paddle_error_mean", s.paddle_error_mean},
@@ -79,19 +62,7 @@ H5State to_h5(const RunState &s) {
              {"paddle_correction_velocity", s.paddle_correction_velocity},
              {"paddle_eta_measured", s.paddle_eta_measured},
              {"paddle_eta_target", s.paddle_eta_target},
-             {"breaker_jet_time", s.breaker.jet_time},
-             {"breaker_jet_x", s.breaker.jet_x},
-             {"breaker_jet_y", s.breaker.jet_y},
-             {"breaker_first_jet_time", s.breaker.first_jet_time},
-             {"breaker_first_jet_x", s.breaker.first_jet_x},
-             {"breaker_first_jet_y", s.breaker.first_jet_y},
-             {"breaker_touchdown_time", s.breaker.touchdown_time},
-             {"breaker_touchdown_x", s.breaker.touchdown_x},
-             {"breaker_touchdown_y", s.breaker.touchdown_y},
-             {"breaker_max_splash_time", s.breaker.max_splash_time},
-             {"imbalance", s.decomposition.imbalance},
-             {"overtopping_first_time", s.overtopping.first_time},
-             {"overtopping_sample_time", s.overtopping.sample_time}};
+             {"imbalance", s.decomposition.imbalance}};
   auto &esc_id = h.int_arrays["escaped_first_id"];
   auto &esc_time = h.real_arrays["escaped_first_time"];
   auto &esc_x = h.real_arrays["escaped_first_x"];
@@ -104,9 +75,6 @@ H5State to_h5(const RunState &s) {
   }
   h.int_arrays["block_owner"].assign(s.block_owner.begin(), s.block_owner.end());
   h.int_arrays["rank_rows"] = s.rank_rows;
-  h.real_arrays["breaker_overhang_time"] = s.breaker.overhang_time;
-  h.real_arrays["breaker_overhang_x"] = s.breaker.overhang_x;
-  h.real_arrays["breaker_overhang_y"] = s.breaker.overhang_y;
   auto &rb_step = h.int_arrays["rebalance_step"];
   auto &rb_moved = h.int_arrays["rebalance_moved"];
   auto &rb_before = h.real_arrays["rebalance_imbalance_before"];
@@ -124,6 +92,12 @@ H5State to_h5(const RunState &s) {
     out_n.push_back(st.n_global);
   }
   h.strings["output_files"] = join_lines(s.xdmf_steps);
+  // The monitors' names are their own; the run's entries above come first.
+  h.reals.insert(s.monitors.reals.begin(), s.monitors.reals.end());
+  h.ints.insert(s.monitors.ints.begin(), s.monitors.ints.end());
+  h.strings.insert(s.monitors.strings.begin(), s.monitors.strings.end());
+  h.real_arrays.insert(s.monitors.real_arrays.begin(), s.monitors.real_arrays.end());
+  h.int_arrays.insert(s.monitors.int_arrays.begin(), s.monitors.int_arrays.end());
   return h;
 }
 
@@ -142,18 +116,8 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   PetscCall(lookup(h.ints, "last_ppe_iterations", path, &s.last_ppe_iterations));
   PetscCall(lookup(h.ints, "restarts", path, &s.restarts));
   PetscCall(lookup(h.ints, "step_log_bytes", path, &s.step_log_bytes));
-  PetscCall(lookup(h.ints, "runup_bytes", path, &s.runup_bytes));
-  PetscCall(lookup(h.ints, "gauges_bytes", path, &s.gauges_bytes));
-  // Checkpoints written before -gauge_reading all existed have no such series.
-  if (h.ints.count("gauges_top_bytes")) PetscCall(lookup(h.ints, "gauges_top_bytes", path, &s.gauges_top_bytes));
-  if (h.ints.count("gauges_column_bytes"))
-    PetscCall(lookup(h.ints, "gauges_column_bytes", path, &s.gauges_column_bytes));
-  PetscCall(lookup(h.ints, "breaker_bytes", path, &s.breaker_bytes));
-  // Optional: a checkpoint from before the pressure probes has no such series to continue.
-  const auto probes = h.ints.find("pressure_probes_bytes");
-  s.pressure_probes_bytes = probes != h.ints.end() ? probes->second : -1;
   PetscCall(lookup(h.ints, "wall_reflections", path, &s.wall_reflections));
-  // Optional: a checkpoint from before escaped water, overtopping or paddle absorption had none
+  // Optional: a checkpoint from before escaped water or paddle absorption had none
   // to continue (the paddle then has no correction).
   const auto optional_int = [&h](const char *name, std::int64_t fallback) {
     const auto it = h.ints.find(name);
@@ -164,11 +128,6 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
     return it != h.reals.end() ? it->second : fallback;
   };
   s.escaped.removed = optional_int("escaped_removed", 0);
-  s.overtopping.particles = optional_int("overtopping_particles", 0);
-  s.overtopping.sample_particles = optional_int("overtopping_sample_particles", 0);
-  s.overtopping_bytes = optional_int("overtopping_bytes", -1);
-  s.overtopping.first_time = optional_real("overtopping_first_time", -1.0);
-  s.overtopping.sample_time = optional_real("overtopping_sample_time", 0.0);
   s.escaped.first.clear();
   const auto esc_id = h.int_arrays.find("escaped_first_id");
   if (esc_id != h.int_arrays.end()) {
@@ -180,27 +139,6 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
                PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: the escaped-particle arrays differ in length", path.c_str());
     for (std::size_t k = 0; k < et.size(); ++k) s.escaped.first.push_back({et[k], esc_id->second[k], ex[k], ey[k]});
   }
-  std::int64_t flags[3] = {0, 0, 0};
-  PetscCall(lookup(h.ints, "breaker_jet", path, &flags[0]));
-  PetscCall(lookup(h.ints, "breaker_touchdown", path, &flags[1]));
-  PetscCall(lookup(h.ints, "breaker_first_jet", path, &flags[2]));
-  s.breaker.jet = flags[0] != 0;
-  s.breaker.touchdown = flags[1] != 0;
-  s.breaker.first_jet = flags[2] != 0;
-  PetscCall(lookup(h.ints, "breaker_max_splash_particles", path, &s.breaker.max_splash_particles));
-  // Optional: a checkpoint from before the pocket rule had no run of pockets to continue.
-  const auto pocket_run = h.ints.find("breaker_pocket_run");
-  s.breaker.pocket_run = pocket_run != h.ints.end() ? pocket_run->second : 0;
-  PetscCall(lookup(h.reals, "breaker_jet_time", path, &s.breaker.jet_time));
-  PetscCall(lookup(h.reals, "breaker_jet_x", path, &s.breaker.jet_x));
-  PetscCall(lookup(h.reals, "breaker_jet_y", path, &s.breaker.jet_y));
-  PetscCall(lookup(h.reals, "breaker_first_jet_time", path, &s.breaker.first_jet_time));
-  PetscCall(lookup(h.reals, "breaker_first_jet_x", path, &s.breaker.first_jet_x));
-  PetscCall(lookup(h.reals, "breaker_first_jet_y", path, &s.breaker.first_jet_y));
-  PetscCall(lookup(h.reals, "breaker_touchdown_time", path, &s.breaker.touchdown_time));
-  PetscCall(lookup(h.reals, "breaker_touchdown_x", path, &s.breaker.touchdown_x));
-  PetscCall(lookup(h.reals, "breaker_touchdown_y", path, &s.breaker.touchdown_y));
-  PetscCall(lookup(h.reals, "breaker_max_splash_time", path, &s.breaker.max_splash_time));
   PetscCall(lookup(h.ints, "ranks", path, &s.ranks));
   PetscCall(lookup(h.ints, "repartitions", path, &repartitions));
   PetscCall(lookup(h.ints, "moved_global", path, &s.decomposition.moved_global));
@@ -212,9 +150,6 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   PetscCall(lookup(h.reals, "next_checkpoint", path, &s.next_checkpoint));
   PetscCall(lookup(h.reals, "max_speed", path, &s.max_speed));
   PetscCall(lookup(h.reals, "wall_elapsed", path, &s.wall_elapsed));
-  PetscCall(lookup(h.reals, "max_runup", path, &s.max_runup));
-  PetscCall(lookup(h.reals, "max_runup_time", path, &s.max_runup_time));
-  PetscCall(lookup(h.reals, "max_runup_x", path, &s.max_runup_x));
   PetscCall(lookup(h.reals, "wavemaker_position", path, &s.wavemaker_position));
   // Optional: a checkpoint from before paddle absorption has a paddle without a correction.
   s.paddle_error_filtered = optional_real("paddle_error_filtered", 0.0);
@@ -229,9 +164,6 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   std::vector<double> rb_before, rb_after, out_time;
   PetscCall(lookup(h.int_arrays, "block_owner", path, &owner));
   PetscCall(lookup(h.int_arrays, "rank_rows", path, &s.rank_rows));
-  PetscCall(lookup(h.real_arrays, "breaker_overhang_time", path, &s.breaker.overhang_time));
-  PetscCall(lookup(h.real_arrays, "breaker_overhang_x", path, &s.breaker.overhang_x));
-  PetscCall(lookup(h.real_arrays, "breaker_overhang_y", path, &s.breaker.overhang_y));
   PetscCall(lookup(h.int_arrays, "rebalance_step", path, &rb_step));
   PetscCall(lookup(h.int_arrays, "rebalance_moved", path, &rb_moved));
   PetscCall(lookup(h.real_arrays, "rebalance_imbalance_before", path, &rb_before));
@@ -257,6 +189,7 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   PetscCheck(static_cast<std::int64_t>(s.rank_rows.size()) == s.ranks, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "checkpoint %s: rank_rows has %zu entries for %lld ranks", path.c_str(), s.rank_rows.size(),
              static_cast<long long>(s.ranks));
+  s.monitors = h;  // each monitor takes its own names (and their absence) from all of them
   PetscFunctionReturn(0);
 }
 

@@ -16,11 +16,10 @@
 #include <mpi.h>
 #include <petscsys.h>
 
-#include "boundary/breaker_detector.hpp"
 #include "boundary/escaped_particles.hpp"
-#include "boundary/overtopping.hpp"
 #include "core/params.hpp"
 #include "core/particles.hpp"
+#include "io/hdf5_particles.hpp"
 #include "io/xdmf_writer.hpp"
 #include "parallel/decomposition.hpp"
 
@@ -37,7 +36,6 @@ struct RunState {
   double max_speed = 0.0;
   double wall_elapsed = 0.0;  // wall-clock seconds of this and all earlier segments of the run
   std::int64_t restarts = 0;  // how many times the run was continued from a checkpoint
-  double max_runup = -1e300, max_runup_time = 0.0, max_runup_x = 0.0;
   // The piston displacement X(t) is a pure function of t (piston_wavemaker.hpp); it is
   // stored to check that on restart, not to restore it.
   double wavemaker_position = 0.0;
@@ -51,18 +49,16 @@ struct RunState {
   std::vector<XdmfWriter::Step> xdmf_steps;  // the outputs written so far, for particles.xmf
   // Sizes of the CSV series at the checkpoint (-1: not written), so that a restart cuts off
   // rows of a later, abandoned continuation.
-  std::int64_t step_log_bytes = -1, runup_bytes = -1, gauges_bytes = -1, breaker_bytes = -1;
-  // gauges_top_particle.csv and gauges_column_volume.csv (-gauge_reading all)
-  std::int64_t gauges_top_bytes = -1, gauges_column_bytes = -1;
-  std::int64_t pressure_probes_bytes = -1;  // absent from checkpoints written before probes existed
-  std::int64_t paddle_bytes = -1;           // paddle.csv; absent before paddle absorption existed
-  BreakerEvents breaker;                    // the breaker detector's record so far
-  std::int64_t wall_reflections = 0;        // summed over ranks
+  std::int64_t step_log_bytes = -1;
+  std::int64_t paddle_bytes = -1;     // paddle.csv; absent before paddle absorption existed
+  std::int64_t wall_reflections = 0;  // summed over ranks
   // -escaped_particles remove: the particles taken out so far and the first few (absent from
-  // checkpoints written before removal existed: none), and a crest's overtopping record.
+  // checkpoints written before removal existed: none).
   EscapeRecord escaped;
-  OvertoppingState overtopping;
-  std::int64_t overtopping_bytes = -1;
+  // The monitors' named state (monitors/monitor.hpp), their series' sizes included, stored
+  // beside the entries above under the names the monitors give. Read back, it holds every
+  // named entry of the checkpoint; each monitor takes its own.
+  H5State monitors;
   std::vector<std::int64_t> rank_rows;  // owned particles per writing rank (set by write)
   std::int64_t ranks = 0;               // number of writing ranks (set by write)
 };
