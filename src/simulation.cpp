@@ -7,6 +7,7 @@
 #include <sys/resource.h>
 
 #include "boundary/damping_zone.hpp"
+#include "boundary/dummy_pressure.hpp"
 #include "boundary/surface_gauges.hpp"
 #include "boundary/wall_putback.hpp"
 #include "cases/drop_case.hpp"
@@ -617,6 +618,12 @@ PetscErrorCode Simulation::solve_ppe() {
   stats_.ppe_iterations_sum += solve_stats_.iterations;
   stats_.ppe_iterations_max = std::max(stats_.ppe_iterations_max, solve_stats_.iterations);
   PetscCall(refresh_ghosts(kGhostPressure));
+  if (mps_.dummy_pressure == DummyPressure::kWall) {
+    // From the wall rows' pressures just refreshed on the ghosts; then the dummies' own.
+    extrapolate_dummy_pressure(p_, pairs_within(c_.re_density), c_.re_density, mps_.density, mps_.gravity,
+                               mps_.clip_negative_pressure);
+    PetscCall(refresh_ghosts(kGhostPressure));
+  }
   PetscFunctionReturn(0);
 }
 

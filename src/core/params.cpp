@@ -154,6 +154,13 @@ PetscErrorCode read_mps_params(MPI_Comm comm, MpsParams &p) {
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::gc_min_eigen_ratio, p));
   PetscCall(PetscOptionsBool("-pressure_clip_negative", "Set negative pressures from the solve to zero", nullptr, clip,
                              &clip, nullptr));
+  const char *dummy_pressures[] = {"none", "wall"};
+  PetscInt dummy_pressure = static_cast<PetscInt>(p.dummy_pressure);
+  PetscCall(PetscOptionsEList(
+      "-dummy_pressure",
+      "Pressure of the dummy rows behind the walls, summed by the pressure gradient: none (they carry none, the paper) or wall (the weighted mean of the wall particles within re_density, each plus rho g times the dummy's depth below it)",
+      nullptr, dummy_pressures, 2, dummy_pressures[dummy_pressure], &dummy_pressure, nullptr));
+  p.dummy_pressure = static_cast<DummyPressure>(dummy_pressure);
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::collision_distance, p));
   PetscCall(read_option(PetscOptionsObject, kMpsKeys, &MpsParams::collision_restitution, p));
   PetscCall(PetscOptionsEList(

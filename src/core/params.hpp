@@ -23,6 +23,9 @@ enum class FreeSurfaceRule { kNumberDensity, kAuxiliary };
 // (velocity divergence plus a relaxed density-deviation term); Khayyer & Gotoh's
 // higher-order source (the rate Dn*/Dt), alone or with their error-compensating terms.
 enum class PpeSource { kStandard, kMixed, kHs, kHsEcs };
+// Pressure of the dummy rows behind the walls, as the pressure gradient sees it: none (they
+// carry none: the paper) or wall (extrapolated from the wall rows, boundary/dummy_pressure.hpp).
+enum class DummyPressure { kNone, kWall };
 // Laplacian of the Poisson matrix and the viscous term: the paper's eq. 6, or Khayyer &
 // Gotoh's higher-order Laplacian.
 enum class LaplacianForm { kStandard, kHigherOrder };
@@ -37,6 +40,7 @@ struct MpsParams {
   double gravity = 9.81;      // |g| (m/s^2), acting in -y
   GradientForm gradient = GradientForm::kLocalMinimum;
   bool clip_negative_pressure = true;
+  DummyPressure dummy_pressure = DummyPressure::kNone;
   double collision_distance = 0.5;  // units of d0; 0 disables the collision model
   double collision_restitution = 0.2;
   Stabilization stabilization = Stabilization::kCollision;

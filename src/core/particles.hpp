@@ -26,6 +26,18 @@ inline bool is_fluid(std::int32_t k) {
 inline bool has_pressure(std::int32_t k) {
   return k == kFluid || k == kWall || k == kWavemakerWall;
 }
+// A set of kinds as bits (1 << kind): which neighbours a pressure gradient sums over.
+using KindMask = std::uint32_t;
+constexpr KindMask kind_bit(std::int32_t k) {
+  return KindMask{1} << static_cast<unsigned>(k);
+}
+// The kinds that carry a pressure in the Poisson solve: what a gradient sees by default.
+constexpr KindMask kPressureKinds = kind_bit(kFluid) | kind_bit(kWall) | kind_bit(kWavemakerWall);
+// With -dummy_pressure wall the dummy rows carry one too (boundary/dummy_pressure.hpp).
+constexpr KindMask kPressureAndDummyKinds = kPressureKinds | kind_bit(kDummy) | kind_bit(kWavemakerDummy);
+inline bool in_mask(KindMask m, std::int32_t k) {
+  return (m >> static_cast<unsigned>(k)) & 1u;
+}
 inline bool is_moving_wall(std::int32_t k) {
   return k == kWavemakerWall || k == kWavemakerDummy;
 }

@@ -18,15 +18,16 @@ struct ExcessSumTerm {
 
 }  // namespace
 
-void compute_local_minimum(const Particles &p, const NeighborList &list, const double *phi, double re,
-                           double *phi_hat) {
+void compute_local_minimum(const Particles &p, const NeighborList &list, const double *phi, double re, double *phi_hat,
+                           KindMask kinds) {
   const double re2 = re * re;
-  for (std::size_t i = 0; i < p.n_owned; ++i) phi_hat[i] = local_minimum(p, list, phi, re2, i);
+  for (std::size_t i = 0; i < p.n_owned; ++i) phi_hat[i] = local_minimum(p, list, phi, re2, kinds, i);
 }
 
 void compute_cmps_gradient(const Particles &p, const NeighborList &list, const double *phi, const double *phi_hat,
                            const MpsConstants &c, double *gx, double *gy) {
-  gradient_sum(p, list, c.re_density, ExcessSumTerm{phi, phi_hat}, Eq3Scale{kDim / c.n0_density}, gx, gy);
+  gradient_sum(p, list, c.re_density, c.gradient_kinds, ExcessSumTerm{phi, phi_hat}, Eq3Scale{kDim / c.n0_density}, gx,
+               gy);
 }
 
 }  // namespace mpsflume

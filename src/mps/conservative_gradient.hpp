@@ -9,9 +9,10 @@
 
 namespace mpsflume {
 
-// phi_hat_i = min(phi_i, min_j phi_j) over the neighbours j within re that carry pressure
-// (the same minimum as the `min` form), for owned i.
-void compute_local_minimum(const Particles &p, const NeighborList &list, const double *phi, double re, double *phi_hat);
+// phi_hat_i = min(phi_i, min_j phi_j) over the neighbours j within re of the kinds in `kinds`
+// (MpsConstants::gradient_kinds: the same minimum as the `min` form), for owned i.
+void compute_local_minimum(const Particles &p, const NeighborList &list, const double *phi, double re, double *phi_hat,
+                           KindMask kinds = kPressureKinds);
 
 // <grad phi>_i = (D0/n0) sum_j [(phi_i + phi_j) - (phi_hat_i + phi_hat_j)] r_ij w(r_ij) / r_ij^2
 // over neighbours that carry pressure, at re_density, for owned i. phi_hat must hold the

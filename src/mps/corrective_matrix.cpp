@@ -29,12 +29,13 @@ std::size_t compute_corrective_matrices(const Particles &p, const NeighborList &
   std::size_t fallbacks = 0;
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     double axx = 0.0, axy = 0.0, ayy = 0.0;
-    for_each_pressure_neighbor(p, list, re, i, [&](std::int32_t, double rx, double ry, double r2, double w) {
-      const double f = w / r2;
-      axx += f * rx * rx;
-      axy += f * rx * ry;
-      ayy += f * ry * ry;
-    });
+    for_each_pressure_neighbor(p, list, re, c.gradient_kinds, i,
+                               [&](std::int32_t, double rx, double ry, double r2, double w) {
+                                 const double f = w / r2;
+                                 axx += f * rx * rx;
+                                 axy += f * rx * ry;
+                                 ayy += f * ry * ry;
+                               });
     axx *= inv_n0;
     axy *= inv_n0;
     ayy *= inv_n0;
@@ -58,7 +59,8 @@ std::size_t compute_corrective_matrices(const Particles &p, const NeighborList &
 
 void compute_corrected_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
                                 const std::vector<CorrectiveMatrix> &matrices, double *gx, double *gy) {
-  gradient_sum(p, list, c.re_density, DifferenceTerm{phi}, CorrectedScale{1.0 / c.n0_density, matrices.data()}, gx, gy);
+  gradient_sum(p, list, c.re_density, c.gradient_kinds, DifferenceTerm{phi},
+               CorrectedScale{1.0 / c.n0_density, matrices.data()}, gx, gy);
 }
 
 }  // namespace mpsflume

@@ -22,12 +22,12 @@ namespace mpsflume {
 // and the one its corrective matrix is the moment of. A NaN distance is visited (its weight
 // is NaN, not zero), so a broken state reaches the sums.
 template <class Visit>
-inline void for_each_pressure_neighbor(const Particles &p, const NeighborList &list, double re, std::size_t i,
-                                       Visit &&visit) {
+inline void for_each_pressure_neighbor(const Particles &p, const NeighborList &list, double re, KindMask kinds,
+                                       std::size_t i, Visit &&visit) {
   const double xi = p.x[i], yi = p.y[i];
   for (std::int64_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
     const std::int32_t j = list.nbr[k];
-    if (!has_pressure(p.kind[j])) continue;
+    if (!in_mask(kinds, p.kind[j])) continue;
     const double rx = p.x[j] - xi, ry = p.y[j] - yi;
     const double r2 = rx * rx + ry * ry;
     const double w = weight_r2(r2, re);
@@ -40,12 +40,12 @@ inline void for_each_pressure_neighbor(const Particles &p, const NeighborList &l
 // particle, and operator()(own_i, j), d_ij from it. A Scale's operator()(i, sx, sy, gx, gy)
 // writes <grad phi>_i from the sums.
 template <class PairTerm, class Scale>
-void gradient_sum(const Particles &p, const NeighborList &list, double re, const PairTerm &term, const Scale &scale,
-                  double *gx, double *gy) {
+void gradient_sum(const Particles &p, const NeighborList &list, double re, KindMask kinds, const PairTerm &term,
+                  const Scale &scale, double *gx, double *gy) {
   for (std::size_t i = 0; i < p.n_owned; ++i) {
     const double own = term.own(i);
     double sx = 0.0, sy = 0.0;
-    for_each_pressure_neighbor(p, list, re, i, [&](std::int32_t j, double rx, double ry, double r2, double w) {
+    for_each_pressure_neighbor(p, list, re, kinds, i, [&](std::int32_t j, double rx, double ry, double r2, double w) {
       const double f = term(own, j) * w / r2;
       sx += f * rx;
       sy += f * ry;

@@ -19,6 +19,7 @@ MpsConstants make_mps_constants(const MpsParams &params) {
   c.lambda = lap.lambda;
   c.hl_n0 = lap.hl_n0;
   c.hl_r2 = lap.hl_r2;
+  c.gradient_kinds = params.dummy_pressure == DummyPressure::kWall ? kPressureAndDummyKinds : kPressureKinds;
   return c;
 }
 
@@ -117,7 +118,8 @@ struct LocalMinimumTerm {
   const NeighborList &list;
   const double *phi;
   double re2;
-  double own(std::size_t i) const { return local_minimum(p, list, phi, re2, i); }
+  KindMask kinds;
+  double own(std::size_t i) const { return local_minimum(p, list, phi, re2, kinds, i); }
   double operator()(double phi_hat_i, std::int32_t j) const { return phi[j] - phi_hat_i; }
 };
 
@@ -131,17 +133,18 @@ struct SumTerm {
 void local_minimum_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
                             double *gx, double *gy) {
   const double re = c.re_density;
-  gradient_sum(p, list, re, LocalMinimumTerm{p, list, phi, re * re}, Eq3Scale{kDim / c.n0_density}, gx, gy);
+  gradient_sum(p, list, re, c.gradient_kinds, LocalMinimumTerm{p, list, phi, re * re, c.gradient_kinds},
+               Eq3Scale{kDim / c.n0_density}, gx, gy);
 }
 
 void plain_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c, double *gx,
                     double *gy) {
-  gradient_sum(p, list, c.re_density, DifferenceTerm{phi}, Eq3Scale{kDim / c.n0_density}, gx, gy);
+  gradient_sum(p, list, c.re_density, c.gradient_kinds, DifferenceTerm{phi}, Eq3Scale{kDim / c.n0_density}, gx, gy);
 }
 
 void symmetric_gradient(const Particles &p, const NeighborList &list, const double *phi, const MpsConstants &c,
                         double *gx, double *gy) {
-  gradient_sum(p, list, c.re_density, SumTerm{phi}, Eq3Scale{kDim / c.n0_density}, gx, gy);
+  gradient_sum(p, list, c.re_density, c.gradient_kinds, SumTerm{phi}, Eq3Scale{kDim / c.n0_density}, gx, gy);
 }
 
 }  // namespace

@@ -22,6 +22,9 @@ struct MpsConstants {
   double n0_density = 0.0;    // n0 at re_density: free surface, source term, gradient
   double n0_laplacian = 0.0;  // n0 at re_laplacian: Laplacian
   double lambda = 0.0;        // lambda at re_laplacian (m^2)
+  // The neighbours a pressure gradient (and its local minimum and corrective matrix) sums
+  // over: the Poisson unknowns, and with -dummy_pressure wall the dummy rows as well.
+  KindMask gradient_kinds = kPressureKinds;
   double laplacian_coefficient() const { return 2.0 * kDim / (n0_laplacian * lambda); }
   // Higher-order Laplacian at re_laplacian: the lattice sums of its pair weight re/r^3
   // (1/m^2) and of re/r (see hl_laplacian_coefficient).
@@ -60,15 +63,15 @@ void compute_laplacian_pair(const Particles &p, const NeighborList &list, const 
                             const MpsConstants &c, double *lap_phi, double *lap_psi,
                             LaplacianForm form = LaplacianForm::kStandard);
 
-// The smallest phi over particle i and its neighbours that carry pressure and lie closer
+// The smallest phi over particle i and its neighbours of the kinds in `kinds` that lie closer
 // than sqrt(re2): the phi_hat of the local-minimum gradient forms (min and cmps).
-inline double local_minimum(const Particles &p, const NeighborList &list, const double *phi, double re2,
+inline double local_minimum(const Particles &p, const NeighborList &list, const double *phi, double re2, KindMask kinds,
                             std::size_t i) {
   const double xi = p.x[i], yi = p.y[i];
   double m = phi[i];
   for (std::int64_t k = list.offset[i]; k < list.offset[i + 1]; ++k) {
     const std::int32_t j = list.nbr[k];
-    if (!has_pressure(p.kind[j])) continue;
+    if (!in_mask(kinds, p.kind[j])) continue;
     const double rx = p.x[j] - xi, ry = p.y[j] - yi;
     if (rx * rx + ry * ry < re2) m = std::min(m, phi[j]);
   }

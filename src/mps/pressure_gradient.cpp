@@ -22,7 +22,7 @@ int PressureGradient::run_eq3(PressureGradient &g, const Particles &p, const Nei
 int PressureGradient::run_cmps(PressureGradient &g, const Particles &p, const NeighborList &list, const double *phi,
                                const MpsConstants &c, const GhostValueRefresh &refresh_ghosts, double *gx, double *gy) {
   g.phi_hat_.resize(p.size());
-  compute_local_minimum(p, list, phi, c.re_density, g.phi_hat_.data());
+  compute_local_minimum(p, list, phi, c.re_density, g.phi_hat_.data(), c.gradient_kinds);
   if (const int err = refresh_ghosts(g.phi_hat_)) return err;
   compute_cmps_gradient(p, list, phi, g.phi_hat_.data(), c, gx, gy);
   return 0;
