@@ -2,9 +2,9 @@
 // -dummy_pressure wall: a pressure for the dummy rows behind the walls, so that a pressure
 // gradient next to a wall sums over a full neighbourhood. Without it the dummies carry none
 // and are left out of the sums (the paper): a fluid particle within re of a dummy then sees a
-// neighbourhood cut off on the wall side, which the symmetric and cmps forms (p_i + p_j)
-// turn into a force of the size of p_i / d0 off the wall; the first fluid row, sitting on top
-// of the wall row, slides along it (docs/theory.md, "Dummy pressure").
+// neighbourhood cut off on the wall side, which the forms that carry p_i (symmetric, cmps)
+// turn into a vertical error of a quarter of rho g at 0.2 m depth (docs/theory.md, "Dummy
+// pressure").
 
 #include "core/particles.hpp"
 #include "mps/neighbor_grid.hpp"
