@@ -18,6 +18,10 @@ mpsflume_rank_test(dam_break_cmps_ds_auxiliary_is_rank_count_independent dam_bre
                    "--opts=-pressure_gradient cmps -stabilization ds -free_surface auxiliary")
 mpsflume_rank_test(dam_break_gc_ds_is_rank_count_independent dam_break.yaml 150 1962 0.01
                    "--opts=-pressure_gradient gc -stabilization ds")
+# -dummy_pressure wall: each rank sets its own dummies from its wall particles and their
+# ghosts, then refreshes the dummies' ghosts; the symmetric form sums over them.
+mpsflume_rank_test(dam_break_dummy_pressure_symmetric_is_rank_count_independent dam_break.yaml 150 1962 0.01
+                   "--opts=-dummy_pressure wall -pressure_gradient symmetric -stabilization ds")
 
 add_test(NAME imbalanced_run_is_rebalanced_below_threshold
          COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/rebalance_check.py ${MPSFLUME_EXE} ${MPIEXEC_EXECUTABLE}
