@@ -4,11 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include <sys/resource.h>
-
 #include "boundary/damping_zone.hpp"
 #include "boundary/dummy_pressure.hpp"
-#include "boundary/surface_gauges.hpp"
 #include "boundary/wall_putback.hpp"
 #include "cases/drop_case.hpp"
 #include "cases/perturb_positions.hpp"
@@ -20,7 +17,7 @@
 #include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
 #include "io/hdf5_particles.hpp"
-#include "io/run_summary.hpp"
+#include "io/run_resources.hpp"
 #include "io/xdmf_writer.hpp"
 #include "monitors/make_monitors.hpp"
 #include "mps/collision_model.hpp"
@@ -89,7 +86,7 @@ PetscErrorCode Simulation::read_options(MPI_Comm comm, const std::string &case_n
         "-escaped_particles",
         "What a fluid particle that leaves the domain does: stop (the run stops with an error) or remove (it is taken out of the run and counted) [-], stop or remove",
         nullptr, escape_names, 2, escape_names[0], &escape, nullptr));
-    escape_policy_ = escape == 1 ? EscapePolicy::kRemove : EscapePolicy::kStop;
+    escapes_.set_policy(escape == 1 ? EscapePolicy::kRemove : EscapePolicy::kStop);
     PetscOptionsEnd();
     for (const auto &m : monitors_) PetscCall(m->check_options(comm));
     MPSFLUME_CHECK_RANGE(comm, probe_interval_ > 0 && std::isfinite(probe_interval_), "-probe_interval",
@@ -132,26 +129,14 @@ PetscErrorCode Simulation::initialize() {
   if (case_type_ == "flume") {
     PetscCall(build_flume_case(comm_, flume_, walls_, mps_, p_, geometry_, layout_));
     PetscCall(mark_permeable_owned());
+    std::unique_ptr<PistonWavemaker> wavemaker;
     if (wave_.type == "irregular") {
       PetscCall(make_irregular_wavemaker(comm_, wave_, layout_.depth, mps_.gravity, time_.end_time,
-                                         flume_.paddle_clearance, &wavemaker_, &wave_height_local_));
+                                         flume_.paddle_clearance, &wavemaker, &wave_height_local_));
     } else if (wave_.type != "none") {
-      PetscCall(make_flume_wavemaker(comm_, wave_, layout_.depth, mps_.gravity, &wavemaker_, &wave_height_local_));
+      PetscCall(make_flume_wavemaker(comm_, wave_, layout_.depth, mps_.gravity, &wavemaker, &wave_height_local_));
     }
-    if (absorption_.mode == "linear") {
-      // A paddle that only absorbs still needs a (motionless) target path to correct.
-      if (!wavemaker_)
-        wavemaker_ =
-            std::make_unique<PistonWavemaker>(WaveTheory::kNone, 0.0, wave_.period, layout_.depth, mps_.gravity);
-      absorber_ = std::make_unique<PaddleAbsorber>(mps_.gravity, layout_.depth, absorption_.filter_time,
-                                                   absorption_.mean_time, absorption_.drift_time, absorption_.gain);
-      paddle_gauge_x_.assign(1, 0.0);
-      PetscCall(PetscPrintf(
-          comm_,
-          "  paddle absorption: linear, gauge %.2f d0 in front of the face, filter %.3f s, mean %.2f s, drift %.1f s, gain %.3g\n",
-          absorption_.gauge_offset, absorption_.filter_time, absorption_.mean_time, absorption_.drift_time,
-          absorption_.gain));
-    }
+    PetscCall(paddle_.setup(comm_, std::move(wavemaker), absorption_, layout_.depth, mps_.gravity, wave_.period));
   } else if (case_type_ == "drop") {
     PetscCall(build_drop_case(comm_, drop_, mps_, p_, geometry_));
   } else {
@@ -218,9 +203,10 @@ PetscErrorCode Simulation::run() {
   const double t_end = time_.end_time;
   while (t_ < t_end * (1.0 - 1e-12) && (time_.max_steps < 0 || step_ < time_.max_steps)) {
     PetscCall(step());
-    PetscCall(write_step_log());
+    const StepReport report{step_, t_, dt_, stats_.last_ppe_iterations, stats_.max_speed, escapes_.count_this_step()};
+    PetscCall(step_log_.append(comm_, p_, mps_, report, stats_.wall_start));
     PetscCall(record_probes());
-    PetscCall(print_progress());
+    PetscCall(print_progress(comm_, report, time_.end_time, out_.log_interval, stats_.wall_start));
     if (out_.output_interval > 0 && t_ >= next_output_ - 1e-12 * t_end) {
       PetscCall(PetscLogStagePush(ev_.stage_output));
       PetscCall(write_output());
@@ -450,56 +436,14 @@ PetscErrorCode Simulation::apply_dynamic_stabilization() {
   PetscFunctionReturn(0);
 }
 
-// The piston is rigid: all its particles take the paddle's displacement over the step
-// and its velocity at the end of the step (the wall velocity of the boundary condition).
+// The piston over the step (boundary/paddle_drive.hpp), and after it, with
+// -paddle_absorption linear, the elevation in front of it into the absorber.
 PetscErrorCode Simulation::move_wavemaker() {
-  PetscFunctionBeginUser;
-  if (!wavemaker_) PetscFunctionReturn(0);
-  double dx = 0.0, u = 0.0;
-  if (absorber_) {
-    const double before = paddle_position(t_);
-    absorber_->advance(dt_);
-    const double after = paddle_position(t_ + dt_);
-    // Every rank has the same paddle position, so every rank stops here together.
-    PetscCheck(after > -flume_.paddle_clearance, comm_, PETSC_ERR_ARG_OUTOFRANGE,
-               "The absorbing paddle has moved back to x = %g m at t = %g s, beyond -flume_paddle_clearance %g m "
-               "(its correction is %g m): give it more room behind, or a shorter -paddle_absorption_drift_time",
-               after, t_ + dt_, flume_.paddle_clearance, absorber_->displacement());
-    dx = after - before;
-    u = wavemaker_->velocity(t_ + dt_) + absorber_->velocity();
-  } else {
-    dx = wavemaker_->position(t_ + dt_) - wavemaker_->position(t_);
-    u = wavemaker_->velocity(t_ + dt_);
-  }
-  for (std::size_t i = 0; i < p_.n_owned; ++i) {
-    if (!is_moving_wall(p_.kind[i])) continue;
-    p_.x[i] += dx;
-    p_.u[i] = u;
-    p_.v[i] = 0.0;
-  }
-  PetscFunctionReturn(0);
+  return paddle_.move(comm_, p_, t_, dt_, flume_.paddle_clearance);
 }
 
-double Simulation::paddle_position(double t) {
-  const double x = wavemaker_->position(t);
-  return absorber_ ? x + absorber_->displacement() : x;
-}
-
-// The gauge follows the face at -paddle_absorption_gauge_offset d0: its window (+-d0) then
-// leaves out the first fluid column, which the wall's own pressure and keep_fluid_off_walls
-// push about, and spans about two columns. The reduction inside measure_surface_elevation
-// gives every rank the same elevation, so every rank moves the paddle alike.
 PetscErrorCode Simulation::observe_paddle_elevation() {
-  PetscFunctionBeginUser;
-  if (!absorber_) PetscFunctionReturn(0);
-  const double offset = absorption_.gauge_offset * mps_.d0;
-  const double face = paddle_position(t_);
-  paddle_gauge_x_[0] = layout_.x_paddle + face + offset;
-  PetscCall(measure_surface_elevation(comm_, p_, paddle_gauge_x_, mps_.d0, paddle_gauge_eta_, &layout_));
-  paddle_eta_measured_ = paddle_gauge_eta_[0] - layout_.depth;
-  paddle_eta_target_ = wavemaker_->target_elevation(t_, absorber_->displacement() + offset);
-  absorber_->observe(paddle_eta_measured_ - paddle_eta_target_, dt_);
-  PetscFunctionReturn(0);
+  return paddle_.observe(comm_, p_, layout_, mps_.d0, t_, dt_);
 }
 
 PetscErrorCode Simulation::mark_permeable_owned() {
@@ -537,12 +481,9 @@ PetscErrorCode Simulation::record_probes() {
   PetscFunctionBeginUser;
   if (monitors_.empty() || t_ + 1e-12 < next_probe_) PetscFunctionReturn(0);
   next_probe_ = advance_schedule(next_probe_, probe_interval_, t_ + 1e-12);
-  const MonitorSample sample{t_, wavemaker_ ? paddle_position(t_) : 0.0};
+  const MonitorSample sample{t_, paddle_.moves() ? paddle_.position(t_) : 0.0};
   for (const auto &m : monitors_) PetscCall(m->sample(sample));
-  // Open only with an absorber, and so only with a wavemaker_ to read.
-  if (paddle_csv_.is_open())
-    PetscCall(paddle_csv_.append(
-        {t_, paddle_position(t_), wavemaker_->position(t_), paddle_eta_measured_, paddle_eta_target_}));
+  PetscCall(paddle_.record(t_));
   PetscFunctionReturn(0);
 }
 
@@ -699,37 +640,19 @@ PetscErrorCode Simulation::keep_fluid_off_walls() {
   if (case_type_ != "flume" || !wall_reflection_) PetscFunctionReturn(0);
   PetscCall(PetscLogEventBegin(ev_.correct, 0, 0, 0, 0));
   PaddleFace paddle;
-  paddle.x = wavemaker_ ? paddle_position(t_ + dt_) : 0.0;
-  paddle.u = wavemaker_ ? wavemaker_->velocity(t_ + dt_) + (absorber_ ? absorber_->velocity() : 0.0) : 0.0;
+  paddle.x = paddle_.moves() ? paddle_.position(t_ + dt_) : 0.0;
+  paddle.u = paddle_.moves() ? paddle_.velocity(t_ + dt_) : 0.0;
   wall_reflections_ += put_fluid_back_on_walls(p_, layout_, paddle);
   PetscCall(PetscLogEventEnd(ev_.correct, 0, 0, 0, 0));
   PetscFunctionReturn(0);
 }
 
-// -escaped_particles remove: fluid that left the domain box goes, each rank its own, before
-// the next migration (which could not place it); the step's list, gathered and sorted by
-// id, is the same on any rank count, and so are the totals and the first few logged.
+// -escaped_particles (boundary/escape_tracker.hpp); the monitors see the step's removals.
 PetscErrorCode Simulation::remove_escaped() {
   PetscFunctionBeginUser;
-  escaped_this_step_ = 0;
-  if (escape_policy_ != EscapePolicy::kRemove) PetscFunctionReturn(0);
-  escaped_local_.clear();
-  remove_escaped_fluid(p_, geometry_.box, t_, escaped_local_);
-  PetscCall(gather_escaped(comm_, escaped_local_, escaped_step_));
-  if (escaped_step_.empty()) PetscFunctionReturn(0);
-  escaped_this_step_ = static_cast<std::int64_t>(escaped_step_.size());
-  escaped_.removed += escaped_this_step_;
-  for (const auto &m : monitors_) m->removed(escaped_step_, t_);
-  for (const EscapedParticle &e : escaped_step_) {
-    if (escaped_.first.size() >= EscapeRecord::kFirstKept) break;
-    escaped_.first.push_back(e);
-    PetscCall(PetscPrintf(
-        comm_,
-        "  step %" PetscInt_FMT
-        ", t = %.6f s: fluid particle %lld left the domain at (%.4g, %.4g) m and was removed%s\n",
-        step_, t_, static_cast<long long>(e.id), e.x, e.y,
-        escaped_.first.size() == EscapeRecord::kFirstKept ? " (further removals: step_log.csv and summary.json)" : ""));
-  }
+  PetscCall(escapes_.remove(comm_, p_, geometry_.box, step_, t_));
+  if (escapes_.count_this_step() > 0)
+    for (const auto &m : monitors_) m->removed(escapes_.removed_this_step(), t_);
   PetscFunctionReturn(0);
 }
 
@@ -753,7 +676,7 @@ PetscErrorCode Simulation::check_state(const std::string &restored_from) {
   if (cause == 3) PetscFunctionReturn(0);
   std::string text =
       cause == 1 ? "A particle has a non-finite position, velocity or pressure" : "A particle left the domain";
-  if (cause == 2 && escape_policy_ == EscapePolicy::kStop)
+  if (cause == 2 && escapes_.policy() == EscapePolicy::kStop)
     text += layout_.crest
                 ? " (over the crest's landward edge, the flume's end, water leaves: add -escaped_particles remove)"
                 : " (-escaped_particles remove takes fluid that leaves out of the run instead)";
@@ -846,83 +769,14 @@ PetscErrorCode Simulation::write_output() {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode Simulation::write_step_log() {
-  PetscFunctionBeginUser;
-  // Energies per metre width of the fluid (each particle carries rho d0^2 per metre); the
-  // potential energy is measured from y = 0 (the tank floor, the flume's flat bed). Both are
-  // sums over owned particles, so they differ between rank counts only in summation order.
-  const double mass = mps_.density * mps_.d0 * mps_.d0;
-  double local[3] = {static_cast<double>(p_.n_owned), 0.0, 0.0}, global[3] = {0.0, 0.0, 0.0};
-  for (std::size_t i = 0; i < p_.n_owned; ++i) {
-    if (!is_fluid(p_.kind[i])) continue;
-    local[1] += 0.5 * mass * (p_.u[i] * p_.u[i] + p_.v[i] * p_.v[i]);
-    local[2] += mass * mps_.gravity * p_.y[i];
-  }
-  PetscCallMPI(MPI_Reduce(local, global, 3, MPI_DOUBLE, MPI_SUM, 0, comm_));
-  if (rank_ == 0) {
-    PetscCall(step_log_.append({static_cast<double>(step_), t_, dt_, static_cast<double>(stats_.last_ppe_iterations),
-                                stats_.max_speed, static_cast<double>(std::llround(global[0])),
-                                MPI_Wtime() - stats_.wall_start, global[1], global[2],
-                                static_cast<double>(escaped_this_step_)}));
-    if (step_ % 100 == 0) step_log_.flush();
-  }
-  PetscFunctionReturn(0);
-}
-
-PetscErrorCode Simulation::print_progress() {
-  PetscFunctionBeginUser;
-  if (step_ % out_.log_interval != 0) PetscFunctionReturn(0);
-  const double wall = MPI_Wtime() - stats_.wall_start;
-  const double done = t_ / time_.end_time;
-  const double rate = wall > 0 ? step_ / wall : 0.0;
-  const double eta = done > 0 ? wall * (1.0 - done) / done : 0.0;
-  PetscCall(PetscPrintf(comm_,
-                        "  step %6" PetscInt_FMT
-                        "  t = %.4f s (%5.1f%%)  dt = %.3e s  umax = %.3f m/s  PPE its %3" PetscInt_FMT
-                        "  %.1f steps/s  ETA %.0f s\n",
-                        step_, t_, 100.0 * done, dt_, stats_.max_speed, stats_.last_ppe_iterations, rate, eta));
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode Simulation::write_summary() {
   PetscFunctionBeginUser;
   RunSummary s;
   s.wall_time = MPI_Wtime() - stats_.wall_start;
-  std::int64_t by_kind_local[kNumKinds] = {0};
-  for (std::size_t i = 0; i < p_.n_owned; ++i) ++by_kind_local[p_.kind[i]];
-  PetscCallMPI(MPI_Reduce(by_kind_local, s.particles_by_kind, kNumKinds, MPI_INT64_T, MPI_SUM, 0, comm_));
-  // Per-phase seconds over the time loop, max over ranks (the slowest rank sets the pace).
-  const std::pair<const char *, PetscLogEvent> phases[] = {{"migrate", ev_.migrate},
-                                                           {"ghosts", ev_.ghosts},
-                                                           {"neighbor_search", ev_.neighbors},
-                                                           {"explicit", ev_.explicit_stage},
-                                                           {"number_density", ev_.number_density},
-                                                           {"assemble", ev_.assemble},
-                                                           {"ppe_setup", ev_.ppe_setup},
-                                                           {"ppe_solve", ev_.ppe_solve},
-                                                           {"correct", ev_.correct},
-                                                           {"output", ev_.output},
-                                                           {"rebalance", ev_.balance}};
-  for (const auto &[name, event] : phases) {
-    double local = 0.0;
-    for (PetscLogStage stage : {ev_.stage_setup, ev_.stage_loop, ev_.stage_output}) {
-      PetscEventPerfInfo info;
-      PetscCall(PetscLogEventGetPerfInfo(stage, event, &info));
-      local += info.time;
-    }
-    double global = 0.0;
-    PetscCallMPI(MPI_Reduce(&local, &global, 1, MPI_DOUBLE, MPI_MAX, 0, comm_));
-    s.phase_seconds.emplace_back(name, global);
-  }
+  PetscCall(gather_run_resources(comm_, p_, ev_, s));
   PetscCall(decomp_.imbalance_global(p_, &s.imbalance_final));
   std::int64_t reflections = 0;
   PetscCallMPI(MPI_Reduce(&wall_reflections_, &reflections, 1, MPI_INT64_T, MPI_SUM, 0, comm_));
-  // Peak resident memory of each rank (Linux reports ru_maxrss in KiB), summed and max.
-  struct rusage usage = {};
-  getrusage(RUSAGE_SELF, &usage);
-  const double rss_local = 1024.0 * static_cast<double>(usage.ru_maxrss);
-  PetscCallMPI(MPI_Reduce(&rss_local, &s.peak_memory_sum, 1, MPI_DOUBLE, MPI_SUM, 0, comm_));
-  PetscCallMPI(MPI_Reduce(&rss_local, &s.peak_memory_max, 1, MPI_DOUBLE, MPI_MAX, 0, comm_));
 
   s.case_name = case_name_;
   s.case_type = case_type_;
@@ -938,19 +792,19 @@ PetscErrorCode Simulation::write_summary() {
   s.ppe_iterations_max = stats_.ppe_iterations_max;
   s.outputs = stats_.outputs;
   s.d0 = mps_.d0;
-  s.escape_policy = escape_policy_;
-  s.escaped = escaped_;
+  s.escape_policy = escapes_.policy();
+  s.escaped = escapes_.record();
   if (case_type_ == "flume") {
     RunSummary::Flume &fl = s.flume.emplace();
     fl.layout = layout_;
     fl.wall_reflections = reflections;
-    if (absorber_) {
+    if (paddle_.absorbs()) {
       fl.absorption = absorption_;
-      fl.paddle_final_correction = absorber_->displacement();
+      fl.paddle_final_correction = paddle_.absorber()->displacement();
     }
-    if (wavemaker_)
+    if (paddle_.moves())
       fl.wave = RunSummary::Wave{wave_.type, wave_height_local_, wave_.type == "irregular" ? wave_.tp : wave_.period,
-                                 wave_.paddle_gain, wavemaker_.get()};
+                                 wave_.paddle_gain, paddle_.wavemaker()};
   }
   if (case_type_ == "drop") s.drop = drop_;
   if (case_type_ == "standing_wave") {
@@ -963,21 +817,13 @@ PetscErrorCode Simulation::write_summary() {
   s.balance_threshold = decomp_params_.balance_threshold;
   s.rebalances = decomp_.stats().history;
 
-  // Rank 0 writes the file; all ranks then leave with its status, so that a failed write
-  // ends the run with the same error on every rank.
-  PetscErrorCode written = 0;
   if (rank_ == 0) {
-    for (CsvTable *table : {&step_log_, &paddle_csv_}) table->flush();
+    step_log_.flush();
+    paddle_.flush();
     for (const auto &m : monitors_)
       for (const MonitorSeries &series : m->series()) series.table->flush();
-    written = write_run_summary(out_.output_dir, s);
   }
-  int failed = -1;
-  PetscCall(first_failed_rank(comm_, written, &failed));
-  PetscCheck(failed < 0, comm_, PETSC_ERR_FILE_WRITE,
-             "Writing summary.json in -output_dir %s failed (the reason is above); the run itself completed and "
-             "its snapshots, checkpoints and CSV series are complete",
-             out_.output_dir.c_str());
+  PetscCall(write_run_summary_collective(comm_, out_.output_dir, s));
   PetscFunctionReturn(0);
 }
 

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "boundary/escaped_particles.hpp"
+#include "boundary/escape_tracker.hpp"
+#include "boundary/paddle_drive.hpp"
 #include "cases/case_builder.hpp"
 #include "cases/drop_case.hpp"
 #include "cases/flume_case.hpp"
@@ -18,6 +19,7 @@
 #include "core/particles.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_table.hpp"
+#include "io/step_log.hpp"
 #include "monitors/monitor.hpp"
 #include "mps/cell_order.hpp"
 #include "mps/free_surface.hpp"
@@ -107,11 +109,8 @@ class Simulation {
   // Collective. As above, for the owned particle with the globally largest `score`.
   PetscErrorCode stop_at_extreme(PetscErrorCode code, const std::string &cause,
                                  const std::function<double(std::size_t)> &score, PetscInt step, double t);
-  PetscErrorCode move_wavemaker();
-  // Paddle displacement X_target(t) + X_c, X_c as of the last move (needs wavemaker_).
-  double paddle_position(double t);
-  // -paddle_absorption linear: the elevation at the paddle after a step, into the absorber.
-  PetscErrorCode observe_paddle_elevation();
+  PetscErrorCode move_wavemaker();            // paddle_.move over the step
+  PetscErrorCode observe_paddle_elevation();  // paddle_.observe after it
   PetscErrorCode mark_permeable_owned();
   // Collective. The monitors (monitors/monitor.hpp) once the case is built: those with
   // nothing to record in this run are dropped; a restarted run's take their state back.
@@ -130,10 +129,8 @@ class Simulation {
   PetscErrorCode write_checkpoint_now();
   RunState make_run_state();
   PetscErrorCode write_output();
-  PetscErrorCode write_step_log();
   // Collective: gathers the RunSummary over the ranks; rank 0 writes summary.json from it.
   PetscErrorCode write_summary();
-  PetscErrorCode print_progress();
   PetscErrorCode max_speed_global(double *value) const;
 
   MPI_Comm comm_ = MPI_COMM_NULL;
@@ -151,20 +148,13 @@ class Simulation {
   DropParams drop_;
   StandingWaveParams standing_wave_;
   double wave_height_local_ = 0.0;
-  std::unique_ptr<PistonWavemaker> wavemaker_;
   PaddleAbsorptionParams absorption_;
-  std::unique_ptr<PaddleAbsorber> absorber_;  // only with -paddle_absorption linear
-  std::vector<double> paddle_gauge_x_, paddle_gauge_eta_;
-  double paddle_eta_measured_ = 0.0, paddle_eta_target_ = 0.0;  // at the last observation (m)
-  CsvTable paddle_csv_;
+  PaddleDrive paddle_;  // the flume's wavemaker and -paddle_absorption, paddle.csv
   // Every -probe_interval of simulated time the monitors sample (and paddle.csv takes a row).
   double probe_interval_ = 0.01, next_probe_ = 0.0;
   PetscBool wall_reflection_ = PETSC_TRUE;
   std::int64_t wall_reflections_ = 0;  // owned particles put back, summed over steps
-  EscapePolicy escape_policy_ = EscapePolicy::kStop;
-  EscapeRecord escaped_;                // global: the same on every rank
-  std::int64_t escaped_this_step_ = 0;  // global
-  std::vector<EscapedParticle> escaped_local_, escaped_step_;
+  EscapeTracker escapes_;              // -escaped_particles: the policy and the removals
   // From make_monitors(), read in read_options; after set-up only those this run has.
   MonitorList monitors_;
   std::vector<std::string> monitor_files_;  // every file any monitor may write (-output_overwrite)
@@ -190,7 +180,7 @@ class Simulation {
   PpeSolver ppe_;
   PpeSolveStats solve_stats_;
   std::unique_ptr<XdmfWriter> xdmf_;
-  CsvTable step_log_;
+  StepLog step_log_;
 
   // Scratch arrays reused every step (no allocation in the loop once sized).
   std::vector<double> lap_u_, lap_v_, grad_x_, grad_y_, div_, n_start_, drag_x_, drag_y_;

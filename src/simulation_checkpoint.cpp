@@ -30,24 +30,8 @@ PetscErrorCode Simulation::open_csv_series_on_root(bool continue_series) {
   const RunState &r = restart_state_;
   // The size each series had at the checkpoint when this run continues one, else -1: afresh.
   const auto at = [continue_series](std::int64_t bytes) { return continue_series ? bytes : std::int64_t{-1}; };
-  const CsvNumber fixed6 = CsvNumber::fixed(6), g6 = CsvNumber::general(6), g9 = CsvNumber::general(9),
-                  count = CsvNumber::integer();
-  PetscCall(step_log_.open(dir / "step_log.csv",
-                           {{"step", count},
-                            {"time", g9},
-                            {"dt", g6},
-                            {"ppe_iterations", count},
-                            {"max_velocity", g6},
-                            {"particles", count},
-                            {"wall_time", CsvNumber::fixed(4)},
-                            {"kinetic_energy", g9},
-                            {"potential_energy", g9},
-                            {"escaped", count}},
-                           at(r.step_log_bytes)));
-  if (absorber_)
-    PetscCall(paddle_csv_.open(
-        dir / "paddle.csv", {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6}, {"eta_target", g6}},
-        at(r.paddle_bytes)));
+  PetscCall(step_log_.open(out_.output_dir, at(r.step_log_bytes)));
+  PetscCall(paddle_.open_csv(out_.output_dir, at(r.paddle_bytes)));
   // A monitor's series continues at the size its checkpoint holds, afresh without one.
   for (const auto &m : monitors_)
     for (MonitorSeries &series : m->series())
@@ -103,14 +87,12 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   dt_ = r.dt;
   next_output_ = r.next_output;
   next_probe_ = r.next_probe;
-  if (absorber_) {
-    absorber_->restore(
-        {r.paddle_error_filtered, r.paddle_error_mean, r.paddle_correction, r.paddle_correction_velocity});
-    paddle_eta_measured_ = r.paddle_eta_measured;
-    paddle_eta_target_ = r.paddle_eta_target;
-  }
+  // The absorber's state, with -paddle_absorption linear (else nothing).
+  paddle_.restore({{r.paddle_error_filtered, r.paddle_error_mean, r.paddle_correction, r.paddle_correction_velocity},
+                   r.paddle_eta_measured,
+                   r.paddle_eta_target});
   wall_reflections_ = rank_ == 0 ? r.wall_reflections : 0;  // a global sum, counted once
-  escaped_ = r.escaped;                                     // global, held by every rank
+  escapes_.restore(r.escaped);                              // global, held by every rank
   stats_.outputs = static_cast<PetscInt>(r.outputs);
   stats_.ppe_iterations_sum = static_cast<PetscInt>(r.ppe_iterations_sum);
   stats_.ppe_iterations_max = static_cast<PetscInt>(r.ppe_iterations_max);
@@ -119,11 +101,12 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   restarts_ = static_cast<PetscInt>(r.restarts + 1);
   last_checkpoint_ = ckpt_.restart;
   last_checkpoint_step_ = step_;
-  if (wavemaker_ && wavemaker_->position(t_) != r.wavemaker_position)
+  PistonWavemaker *wavemaker = paddle_.wavemaker();
+  if (wavemaker && wavemaker->position(t_) != r.wavemaker_position)
     PetscCall(PetscPrintf(comm_,
                           "  WARNING: the paddle position at t = %.9g s is %.17g m, the checkpoint has %.17g m: "
                           "the wave options differ from the run that wrote it\n",
-                          t_, wavemaker_->position(t_), r.wavemaker_position));
+                          t_, wavemaker->position(t_), r.wavemaker_position));
 
   // Outputs whose files are not here (a restart into another directory) are not indexed.
   std::vector<char> present(r.xdmf_steps.size(), 1);
@@ -159,23 +142,24 @@ RunState Simulation::make_run_state() {
   s.max_speed = stats_.max_speed;
   s.wall_elapsed = MPI_Wtime() - stats_.wall_start;
   s.restarts = restarts_;
-  s.wavemaker_position = wavemaker_ ? wavemaker_->position(t_) : 0.0;
-  if (absorber_) {
-    s.paddle_error_filtered = absorber_->state().error_filtered;
-    s.paddle_error_mean = absorber_->state().error_mean;
-    s.paddle_correction = absorber_->state().displacement;
-    s.paddle_correction_velocity = absorber_->state().velocity;
-    s.paddle_eta_measured = paddle_eta_measured_;
-    s.paddle_eta_target = paddle_eta_target_;
+  s.wavemaker_position = paddle_.moves() ? paddle_.wavemaker()->position(t_) : 0.0;
+  if (paddle_.absorbs()) {
+    const PaddleDriveState paddle = paddle_.state();
+    s.paddle_error_filtered = paddle.absorber.error_filtered;
+    s.paddle_error_mean = paddle.absorber.error_mean;
+    s.paddle_correction = paddle.absorber.displacement;
+    s.paddle_correction_velocity = paddle.absorber.velocity;
+    s.paddle_eta_measured = paddle.eta_measured;
+    s.paddle_eta_target = paddle.eta_target;
   }
   s.block_owner = decomp_.owner_map();
   s.decomposition = decomp_.stats();
   s.xdmf_steps = xdmf_->steps();
   if (rank_ == 0) {
     s.step_log_bytes = step_log_.bytes();
-    s.paddle_bytes = paddle_csv_.bytes();
+    s.paddle_bytes = paddle_.bytes();
   }
-  s.escaped = escaped_;
+  s.escaped = escapes_.record();
   for (const auto &m : monitors_) {
     m->save_state(s.monitors);
     for (MonitorSeries &series : m->series())

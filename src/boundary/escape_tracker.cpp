@@ -1,0 +1,28 @@
+#include "boundary/escape_tracker.hpp"
+
+namespace mpsflume {
+
+PetscErrorCode EscapeTracker::remove(MPI_Comm comm, Particles &p, const DomainBox &box, PetscInt step, double t) {
+  PetscFunctionBeginUser;
+  this_step_ = 0;
+  if (policy_ != EscapePolicy::kRemove) PetscFunctionReturn(0);
+  local_.clear();
+  remove_escaped_fluid(p, box, t, local_);
+  PetscCall(gather_escaped(comm, local_, step_));
+  if (step_.empty()) PetscFunctionReturn(0);
+  this_step_ = static_cast<std::int64_t>(step_.size());
+  record_.removed += this_step_;
+  for (const EscapedParticle &e : step_) {
+    if (record_.first.size() >= EscapeRecord::kFirstKept) break;
+    record_.first.push_back(e);
+    PetscCall(PetscPrintf(
+        comm,
+        "  step %" PetscInt_FMT
+        ", t = %.6f s: fluid particle %lld left the domain at (%.4g, %.4g) m and was removed%s\n",
+        step, t, static_cast<long long>(e.id), e.x, e.y,
+        record_.first.size() == EscapeRecord::kFirstKept ? " (further removals: step_log.csv and summary.json)" : ""));
+  }
+  PetscFunctionReturn(0);
+}
+
+}  // namespace mpsflume

@@ -1,0 +1,43 @@
+#pragma once
+// The run's side of -escaped_particles (boundary/escaped_particles.hpp): the policy, the
+// removals of the step just taken and the record kept for step_log.csv, the checkpoint and
+// summary.json, with the first few removals logged on stdout.
+
+#include <cstdint>
+#include <vector>
+
+#include <mpi.h>
+#include <petscsys.h>
+
+#include "boundary/escaped_particles.hpp"
+#include "core/domain_box.hpp"
+#include "core/particles.hpp"
+
+namespace mpsflume {
+
+class EscapeTracker {
+ public:
+  void set_policy(EscapePolicy policy) { policy_ = policy; }
+  EscapePolicy policy() const { return policy_; }
+
+  // Collective. With -escaped_particles remove, fluid that left `box` goes, each rank its
+  // own, before the next migration (which could not place it); the step's list, gathered and
+  // sorted by id, is the same on any rank count, and so are the totals and the first few
+  // logged (as of `step` ending at `t`). With stop, nothing is removed.
+  PetscErrorCode remove(MPI_Comm comm, Particles &p, const DomainBox &box, PetscInt step, double t);
+  // The particles the last remove() took out, the same on every rank, and their number.
+  const std::vector<EscapedParticle> &removed_this_step() const { return step_; }
+  std::int64_t count_this_step() const { return this_step_; }
+
+  // Global: the same on every rank. A restarted run takes the checkpoint's back.
+  const EscapeRecord &record() const { return record_; }
+  void restore(const EscapeRecord &record) { record_ = record; }
+
+ private:
+  EscapePolicy policy_ = EscapePolicy::kStop;
+  EscapeRecord record_;
+  std::int64_t this_step_ = 0;
+  std::vector<EscapedParticle> local_, step_;
+};
+
+}  // namespace mpsflume

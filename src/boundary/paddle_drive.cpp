@@ -1,0 +1,115 @@
+#include "boundary/paddle_drive.hpp"
+
+#include <filesystem>
+
+#include "boundary/surface_gauges.hpp"
+
+namespace mpsflume {
+
+PetscErrorCode PaddleDrive::setup(MPI_Comm comm, std::unique_ptr<PistonWavemaker> wavemaker,
+                                  const PaddleAbsorptionParams &absorption, double depth, double gravity,
+                                  double period) {
+  PetscFunctionBeginUser;
+  wavemaker_ = std::move(wavemaker);
+  if (absorption.mode != "linear") PetscFunctionReturn(0);
+  // A paddle that only absorbs still needs a (motionless) target path to correct.
+  if (!wavemaker_) wavemaker_ = std::make_unique<PistonWavemaker>(WaveTheory::kNone, 0.0, period, depth, gravity);
+  absorber_ = std::make_unique<PaddleAbsorber>(gravity, depth, absorption.filter_time, absorption.mean_time,
+                                               absorption.drift_time, absorption.gain);
+  gauge_offset_ = absorption.gauge_offset;
+  gauge_x_.assign(1, 0.0);
+  PetscCall(PetscPrintf(
+      comm,
+      "  paddle absorption: linear, gauge %.2f d0 in front of the face, filter %.3f s, mean %.2f s, drift %.1f s, gain %.3g\n",
+      absorption.gauge_offset, absorption.filter_time, absorption.mean_time, absorption.drift_time, absorption.gain));
+  PetscFunctionReturn(0);
+}
+
+double PaddleDrive::position(double t) {
+  const double x = wavemaker_->position(t);
+  return absorber_ ? x + absorber_->displacement() : x;
+}
+
+double PaddleDrive::velocity(double t) {
+  return wavemaker_->velocity(t) + (absorber_ ? absorber_->velocity() : 0.0);
+}
+
+PetscErrorCode PaddleDrive::move(MPI_Comm comm, Particles &p, double t, double dt, double clearance) {
+  PetscFunctionBeginUser;
+  if (!wavemaker_) PetscFunctionReturn(0);
+  double dx = 0.0, u = 0.0;
+  if (absorber_) {
+    const double before = position(t);
+    absorber_->advance(dt);
+    const double after = position(t + dt);
+    // Every rank has the same paddle position, so every rank stops here together.
+    PetscCheck(after > -clearance, comm, PETSC_ERR_ARG_OUTOFRANGE,
+               "The absorbing paddle has moved back to x = %g m at t = %g s, beyond -flume_paddle_clearance %g m "
+               "(its correction is %g m): give it more room behind, or a shorter -paddle_absorption_drift_time",
+               after, t + dt, clearance, absorber_->displacement());
+    dx = after - before;
+    u = wavemaker_->velocity(t + dt) + absorber_->velocity();
+  } else {
+    dx = wavemaker_->position(t + dt) - wavemaker_->position(t);
+    u = wavemaker_->velocity(t + dt);
+  }
+  for (std::size_t i = 0; i < p.n_owned; ++i) {
+    if (!is_moving_wall(p.kind[i])) continue;
+    p.x[i] += dx;
+    p.u[i] = u;
+    p.v[i] = 0.0;
+  }
+  PetscFunctionReturn(0);
+}
+
+// The gauge follows the face at -paddle_absorption_gauge_offset d0: its window (+-d0) then
+// leaves out the first fluid column, which the wall's own pressure and keep_fluid_off_walls
+// push about, and spans about two columns. The reduction inside measure_surface_elevation
+// gives every rank the same elevation, so every rank moves the paddle alike.
+PetscErrorCode PaddleDrive::observe(MPI_Comm comm, const Particles &p, const FlumeLayout &layout, double d0, double t,
+                                    double dt) {
+  PetscFunctionBeginUser;
+  if (!absorber_) PetscFunctionReturn(0);
+  const double offset = gauge_offset_ * d0;
+  const double face = position(t);
+  gauge_x_[0] = layout.x_paddle + face + offset;
+  PetscCall(measure_surface_elevation(comm, p, gauge_x_, d0, gauge_eta_, &layout));
+  eta_measured_ = gauge_eta_[0] - layout.depth;
+  eta_target_ = wavemaker_->target_elevation(t, absorber_->displacement() + offset);
+  absorber_->observe(eta_measured_ - eta_target_, dt);
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode PaddleDrive::open_csv(const std::string &dir, std::int64_t continue_at) {
+  PetscFunctionBeginUser;
+  if (!absorber_) PetscFunctionReturn(0);
+  const CsvNumber fixed6 = CsvNumber::fixed(6), g6 = CsvNumber::general(6), g9 = CsvNumber::general(9);
+  PetscCall(csv_.open((std::filesystem::path(dir) / "paddle.csv").string(),
+                      {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6}, {"eta_target", g6}},
+                      continue_at));
+  PetscFunctionReturn(0);
+}
+
+PetscErrorCode PaddleDrive::record(double t) {
+  PetscFunctionBeginUser;
+  // Open only with an absorber, and so only with a wavemaker_ to read.
+  if (csv_.is_open()) PetscCall(csv_.append({t, position(t), wavemaker_->position(t), eta_measured_, eta_target_}));
+  PetscFunctionReturn(0);
+}
+
+PaddleDriveState PaddleDrive::state() const {
+  PaddleDriveState s;
+  if (absorber_) s.absorber = absorber_->state();
+  s.eta_measured = eta_measured_;
+  s.eta_target = eta_target_;
+  return s;
+}
+
+void PaddleDrive::restore(const PaddleDriveState &s) {
+  if (!absorber_) return;
+  absorber_->restore(s.absorber);
+  eta_measured_ = s.eta_measured;
+  eta_target_ = s.eta_target;
+}
+
+}  // namespace mpsflume

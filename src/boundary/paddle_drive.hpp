@@ -1,0 +1,73 @@
+#pragma once
+// The flume's piston paddle as the run drives it: the wavemaker's target path X_target(t)
+// and, with -paddle_absorption linear, the absorber's correction X_c, fed after every step by
+// the elevation a gauge just in front of the face measures; paddle.csv records both.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <mpi.h>
+#include <petscsys.h>
+
+#include "cases/flume_case.hpp"
+#include "core/particles.hpp"
+#include "io/csv_table.hpp"
+#include "waves/paddle_absorption.hpp"
+#include "waves/piston_wavemaker.hpp"
+
+namespace mpsflume {
+
+// What a checkpoint keeps of an absorbing paddle.
+struct PaddleDriveState {
+  PaddleAbsorberState absorber;
+  double eta_measured = 0.0, eta_target = 0.0;  // at the last observation (m)
+};
+
+class PaddleDrive {
+ public:
+  // Collective (prints on rank 0). `wavemaker` null: a fixed paddle. With -paddle_absorption
+  // linear, an absorber too (and a motionless target path if there is no wavemaker, since a
+  // paddle that only absorbs still needs one to correct); `period` is then that path's.
+  PetscErrorCode setup(MPI_Comm comm, std::unique_ptr<PistonWavemaker> wavemaker,
+                       const PaddleAbsorptionParams &absorption, double depth, double gravity, double period);
+
+  bool moves() const { return wavemaker_ != nullptr; }
+  bool absorbs() const { return absorber_ != nullptr; }
+  PistonWavemaker *wavemaker() const { return wavemaker_.get(); }     // null: a fixed paddle
+  const PaddleAbsorber *absorber() const { return absorber_.get(); }  // null: none
+
+  // Needs a wavemaker: the displacement X_target(t) + X_c, X_c as of the last move, and the
+  // face's velocity at t.
+  double position(double t);
+  double velocity(double t);
+  // Collective. The rigid piston over the step from t to t + dt: all its owned particles take
+  // the displacement and the end-of-step velocity (the wall velocity of the boundary
+  // condition). An absorbing paddle that would move back past -flume_paddle_clearance is an
+  // error on every rank alike.
+  PetscErrorCode move(MPI_Comm comm, Particles &p, double t, double dt, double clearance);
+  // Collective, with an absorber (else nothing): the elevation at the gauge after the step
+  // that ended at t, into the absorber.
+  PetscErrorCode observe(MPI_Comm comm, const Particles &p, const FlumeLayout &layout, double d0, double t, double dt);
+
+  // paddle.csv, with an absorber, open on rank 0 only: afresh (continue_at < 0) or at that size.
+  PetscErrorCode open_csv(const std::string &dir, std::int64_t continue_at);
+  // A row at t (every -probe_interval) where the table is open.
+  PetscErrorCode record(double t);
+  void flush() { csv_.flush(); }
+  std::int64_t bytes() { return csv_.bytes(); }
+
+  PaddleDriveState state() const;
+  void restore(const PaddleDriveState &s);
+
+ private:
+  std::unique_ptr<PistonWavemaker> wavemaker_;
+  std::unique_ptr<PaddleAbsorber> absorber_;
+  double gauge_offset_ = 0.0;  // -paddle_absorption_gauge_offset (d0)
+  std::vector<double> gauge_x_, gauge_eta_;
+  double eta_measured_ = 0.0, eta_target_ = 0.0;
+  CsvTable csv_;
+};
+
+}  // namespace mpsflume
