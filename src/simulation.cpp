@@ -17,6 +17,7 @@
 #include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
 #include "io/hdf5_particles.hpp"
+#include "io/output_dir.hpp"
 #include "io/run_resources.hpp"
 #include "io/xdmf_writer.hpp"
 #include "monitors/make_monitors.hpp"
@@ -692,61 +693,8 @@ PetscErrorCode Simulation::check_state(const std::string &restored_from) {
 
 PetscErrorCode Simulation::prepare_output_dir() {
   PetscFunctionBeginUser;
-  // Rank 0 inspects and creates the directory; every rank then raises the same error.
-  int status = 0;
-  std::string detail;
-  if (rank_ == 0) {
-    std::error_code ec;
-    const fs::path dir(out_.output_dir);
-    if (fs::exists(dir, ec)) {
-      if (!fs::is_directory(dir, ec)) {
-        status = 1;
-      } else if (!fs::is_empty(dir, ec) && !out_.overwrite && !restart_in_place_) {
-        status = 2;
-      }
-    } else if (!fs::create_directories(dir, ec) || ec) {
-      status = 3;
-      detail = ec.message();
-    }
-    if (status == 0) {
-      // Probe writability now rather than after hours of simulation.
-      const fs::path probe = dir / ".mpsflume_write_test";
-      FILE *f = fopen(probe.c_str(), "w");
-      if (!f) {
-        status = 4;
-      } else {
-        fclose(f);
-        fs::remove(probe, ec);
-      }
-    }
-  }
-  PetscCallMPI(MPI_Bcast(&status, 1, MPI_INT, 0, comm_));
-  const char *dir = out_.output_dir.c_str();
-  PetscCheck(status != 1, comm_, PETSC_ERR_FILE_OPEN, "-output_dir %s exists and is not a directory", dir);
-  PetscCheck(status != 2, comm_, PETSC_ERR_FILE_OPEN,
-             "-output_dir %s holds the output of an earlier run; choose another -output_dir or add -output_overwrite",
-             dir);
-  PetscCheck(status != 3, comm_, PETSC_ERR_FILE_OPEN, "-output_dir %s cannot be created: %s", dir, detail.c_str());
-  PetscCheck(status != 4, comm_, PETSC_ERR_FILE_OPEN, "-output_dir %s is not writable", dir);
-  if (rank_ == 0) {
-    const fs::path dir_path(out_.output_dir);
-    if (restart_in_place_) {
-      // The run continues here: outputs after the checkpoint belong to an abandoned
-      // continuation (e.g. one killed after writing it).
-      remove_outputs_after(out_.output_dir, restart_state_.step);
-    } else if (out_.overwrite) {
-      // Files of the earlier run that this run would not replace must not mix with it.
-      std::error_code ec;
-      for (const auto &entry : fs::directory_iterator(dir_path, ec)) {
-        const std::string name = entry.path().filename().string();
-        if (((name.rfind("step_", 0) == 0 || name.rfind("checkpoint_", 0) == 0) && entry.path().extension() == ".h5") ||
-            name == "particles.xmf" || name == "summary.json" || name == "step_log.csv" ||
-            name == "diagnostic_final.h5" || name == "paddle.csv" ||
-            std::find(monitor_files_.begin(), monitor_files_.end(), name) != monitor_files_.end())
-          fs::remove(entry.path(), ec);
-      }
-    }
-  }
+  PetscCall(prepare_output_directory(comm_, out_.output_dir, out_.overwrite, restart_in_place_, restart_state_.step,
+                                     monitor_files_));
   PetscCall(open_csv_series(restart_in_place_));
   xdmf_ = std::make_unique<XdmfWriter>(out_.output_dir, "particles.xmf");
   PetscFunctionReturn(0);
