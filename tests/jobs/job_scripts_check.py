@@ -86,6 +86,8 @@ def check_single(script, work):
     rc, _ = run_script(script, {"MPSFLUME_OUTPUT_DIR": out, "MPSFLUME_NP": "2", "FAKE_STEPS": "4",
                                 "MPSFLUME_CASE": "input/dam_break.yaml"})
     check(rc == 0 and os.path.isfile(os.path.join(out, "summary.json")), "%s: a run that completes exits 0" % script)
+    # A stop left by an earlier run of this check would be resumed, and finish early.
+    shutil.rmtree(out + "_stop", ignore_errors=True)
     rc, _ = run_script(script, {"MPSFLUME_OUTPUT_DIR": out + "_stop", "MPSFLUME_NP": "2", "FAKE_STEPS": "200",
                                 "MPSFLUME_STOP_AFTER": "1", "MPSFLUME_CASE": "input/dam_break.yaml"})
     check(rc == 75 and glob.glob(os.path.join(out + "_stop", "checkpoint_*.h5")),
