@@ -3,21 +3,27 @@
 #include <cmath>
 
 #include "core/check_range.hpp"
+#include "core/option_table.hpp"
 
 namespace mpsflume {
+
+namespace {
+const OptionRow<DropParams> kDropKeys[] = {
+    // >= 3 d0 holds in the drop case only: checked apart (read_drop_params).
+    {{"-drop_radius", "Radius R of the initially circular drop (in the drop case also >= 3 d0)", "m", exclusive(0),
+      kNoBound},
+     &DropParams::radius},
+    {{"-drop_strain_rate", "Initial strain rate A0 of u = -A0 x, v = A0 y", "1/s", inclusive(0), kNoBound},
+     &DropParams::strain_rate},
+};
+}  // namespace
 
 PetscErrorCode read_drop_params(MPI_Comm comm, const MpsParams &mps, bool is_drop_case, DropParams &p) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Elliptical drop", nullptr);
-  PetscCall(PetscOptionsReal("-drop_radius",
-                             "Radius R of the initially circular drop [m], > 0, and >= 3 d0 in the drop case", nullptr,
-                             p.radius, &p.radius, nullptr));
-  PetscCall(PetscOptionsReal("-drop_strain_rate", "Initial strain rate A0 of u = -A0 x, v = A0 y [1/s], >= 0", nullptr,
-                             p.strain_rate, &p.strain_rate, nullptr));
+  PetscCall(read_options(PetscOptionsObject, kDropKeys, p));
   PetscOptionsEnd();
-  MPSFLUME_CHECK_RANGE(comm, p.radius > 0 && std::isfinite(p.radius), "-drop_radius", p.radius, "drop_radius > 0");
-  MPSFLUME_CHECK_RANGE(comm, p.strain_rate >= 0 && std::isfinite(p.strain_rate), "-drop_strain_rate", p.strain_rate,
-                       "drop_strain_rate >= 0");
+  PetscCall(check_options(comm, kDropKeys, p));
   // Fewer than 3 spacings leave no particle with a full neighbourhood: the whole drop would
   // be free surface, at zero pressure.
   if (is_drop_case)

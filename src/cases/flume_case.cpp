@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/check_range.hpp"
+#include "core/option_table.hpp"
 
 namespace mpsflume {
 
@@ -49,83 +50,107 @@ double FlumeLayout::bed_signed_distance(double x, double y, double *nx, double *
   return solid ? -dist : dist;
 }
 
+namespace {
+// The flume's real keys. A bound in d0 or the radii is given at the check (read_flume_params),
+// FlumeParams does not hold them.
+const OptionRow<FlumeParams> kFlumeKeys[] = {
+    {{"-flume_depth", "Still-water depth at the wavemaker", "m", inclusive_of("2 d0"), kNoBound}, &FlumeParams::depth},
+    {{"-flume_flat_length", "Flat bottom from the paddle's rest position to the slope toe", "m", exclusive(0),
+      kNoBound},
+     &FlumeParams::flat_length},
+    {{"-flume_slope", "Slope gradient (0.1 is 1/10; 0: a flat channel to the end wall)", "-", inclusive(0),
+      inclusive(1)},
+     &FlumeParams::slope},
+    {{"-flume_runup_height", "Height the slope must rise above still water before the end wall", "m", inclusive(0),
+      kNoBound},
+     &FlumeParams::runup_height},
+    // 0 (automatic) or at least the resolved length, or 0 with a crest: its own checks.
+    {{"-flume_length",
+      "Paddle rest position to the end wall (0: automatic, toe + (depth + runup_height) / slope; else at least that)",
+      "m", inclusive(0), kNoBound},
+     &FlumeParams::length},
+    {{"-flume_wall_height", "Paddle and end wall tops above still water", "m", inclusive_of("d0"), kNoBound},
+     &FlumeParams::wall_height},
+    {{"-flume_paddle_clearance", "Empty flat bed behind the paddle's rest position for its back stroke", "m",
+      inclusive(0), kNoBound},
+     &FlumeParams::paddle_clearance},
+    // 0 (no layer) or d0 to flume_depth is not one interval: its own checks.
+    {{"-permeable_thickness", "Permeable layer thickness normal to the slope (0: no layer, else at least d0)", "m",
+      inclusive(0), exclusive_of("flume_depth")},
+     &FlumeParams::permeable_thickness},
+    // Checked only with a layer, against the resolved flume_length.
+    {{"-permeable_start", "x where the permeable layer begins, a point of the slope (default: the toe)", "m",
+      inclusive_of("flume_flat_length"), exclusive_of("flume_length")},
+     &FlumeParams::permeable_start,
+     [](const FlumeParams &p) {
+       return BoundValues{p.flat_length, p.length};
+     }},
+    {{"-permeable_cd", "Drag coefficient C_D of the layer (eq. 10)", "-", exclusive(0), kNoBound},
+     &FlumeParams::permeable_cd},
+    // Up to the longer radius: u_bar reads the step's neighbour list.
+    {{"-permeable_alpha", "Radius of the velocity average u_bar (eq. 10)", "d0", exclusive(0),
+      inclusive_of("max(re_density, re_laplacian)")},
+     &FlumeParams::permeable_alpha},
+    {{"-permeable_grain_size", "Drag length D of the layer (eq. 10; 0: d0)", "m", inclusive(0), kNoBound},
+     &FlumeParams::permeable_grain_size},
+    // Below the slope's length, or the channel's on a flat channel: one `given` cannot say both, its own check.
+    {{"-damping_length",
+      "Absorbing zone before the end wall (0: none), shorter than the slope (flume_length - flume_flat_length), on a "
+      "flat channel than flume_length",
+      "m", inclusive(0), kNoBound},
+     &FlumeParams::damping_length},
+    {{"-damping_rate", "Velocity relaxation rate at the end wall, ramped up quadratically over the zone", "1/s",
+      exclusive(0), kNoBound},
+     &FlumeParams::damping_rate},
+    // 0 (no crest) or d0 to flume_runup_height is not one interval: its own check.
+    {{"-flume_crest_height",
+      "Crest at the slope's top, above still water, where the flume ends without an end wall (overtopping; 0: no "
+      "crest, else at least d0)",
+      "m", inclusive(0), inclusive_of("flume_runup_height")},
+     &FlumeParams::crest_height},
+    {{"-flume_crest_width", "Horizontal crest from the slope's top to the flume's landward end", "m", exclusive(0),
+      kNoBound},
+     &FlumeParams::crest_width},
+};
+}  // namespace
+
 PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParams &p) {
   PetscFunctionBeginUser;
   const double d0 = mps.d0;
-  double start = p.permeable_start;  // outside the block: PetscOptionsEnd closes a scope
+  const double start_in = p.permeable_start;  // outside the block, which may run more than once
   PetscOptionsBegin(comm, nullptr, "Flume with slope and permeable layer", nullptr);
-  PetscCall(PetscOptionsReal("-flume_depth", "Still-water depth at the wavemaker [m], >= 2 d0", nullptr, p.depth,
-                             &p.depth, nullptr));
-  PetscCall(PetscOptionsReal("-flume_flat_length",
-                             "Flat bottom from the paddle's rest position to the slope toe [m], > 0", nullptr,
-                             p.flat_length, &p.flat_length, nullptr));
-  PetscCall(PetscOptionsReal("-flume_slope",
-                             "Slope gradient (0.1 is 1/10) [-], 0 (flat channel to the end wall) or 0 < slope <= 1",
-                             nullptr, p.slope, &p.slope, nullptr));
-  PetscCall(PetscOptionsReal("-flume_runup_height",
-                             "Height the slope must rise above still water before the end wall [m], >= 0", nullptr,
-                             p.runup_height, &p.runup_height, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-flume_length",
-      "Paddle rest position to the end wall [m], 0 (automatic: toe + (depth + runup_height) / slope) or at least that",
-      nullptr, p.length, &p.length, nullptr));
-  PetscCall(PetscOptionsReal("-flume_wall_height", "Paddle and end wall tops above still water [m], >= d0", nullptr,
-                             p.wall_height, &p.wall_height, nullptr));
-  PetscCall(PetscOptionsReal("-flume_paddle_clearance",
-                             "Empty flat bed behind the paddle's rest position for its back stroke [m], >= 0", nullptr,
-                             p.paddle_clearance, &p.paddle_clearance, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-permeable_thickness",
-      "Permeable layer thickness normal to the slope [m], 0 (no layer) or d0 <= thickness < flume_depth", nullptr,
-      p.permeable_thickness, &p.permeable_thickness, nullptr));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::depth, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::flat_length, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::slope, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::runup_height, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::length, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::wall_height, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::paddle_clearance, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::permeable_thickness, p));
   // The start follows the toe unless given, so -flume_flat_length alone moves both.
-  const double start_default = p.permeable_start < 0 ? p.flat_length : p.permeable_start;
-  start = start_default;
-  PetscCall(PetscOptionsReal(
-      "-permeable_start",
-      "x where the permeable layer begins [m], on the slope: flume_flat_length <= start < flume_length (default: the toe)",
-      nullptr, start_default, &start, nullptr));
-  PetscCall(PetscOptionsReal("-permeable_cd", "Drag coefficient C_D of the layer (eq. 10) [-], > 0", nullptr,
-                             p.permeable_cd, &p.permeable_cd, nullptr));
-  PetscCall(
-      PetscOptionsReal("-permeable_alpha",
-                       "Radius of the velocity average u_bar (eq. 10) [d0], 0 < alpha <= max(re_density, re_laplacian)",
-                       nullptr, p.permeable_alpha, &p.permeable_alpha, nullptr));
-  PetscCall(PetscOptionsReal("-permeable_grain_size", "Drag length D of the layer (eq. 10) [m], 0 (d0) or > 0", nullptr,
-                             p.permeable_grain_size, &p.permeable_grain_size, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-damping_length",
-      "Absorbing zone before the end wall [m], 0 (none) or 0 < length < flume_length - flume_flat_length on a slope, < flume_length on a flat channel",
-      nullptr, p.damping_length, &p.damping_length, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-damping_rate", "Velocity relaxation rate at the end wall, ramped up quadratically over the zone [1/s], > 0",
-      nullptr, p.damping_rate, &p.damping_rate, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-flume_crest_height",
-      "Crest at the slope's top, above still water, where the flume ends without an end wall (overtopping) [m], 0 (no crest) or d0 <= height <= flume_runup_height",
-      nullptr, p.crest_height, &p.crest_height, nullptr));
-  PetscCall(PetscOptionsReal("-flume_crest_width",
-                             "Horizontal crest from the slope's top to the flume's landward end [m], > 0", nullptr,
-                             p.crest_width, &p.crest_width, nullptr));
+  p.permeable_start = start_in < 0 ? p.flat_length : start_in;
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::permeable_start, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::permeable_cd, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::permeable_alpha, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::permeable_grain_size, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::damping_length, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::damping_rate, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::crest_height, p));
+  PetscCall(read_option(PetscOptionsObject, kFlumeKeys, &FlumeParams::crest_width, p));
   PetscOptionsEnd();
-  p.permeable_start = start;
 
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.depth) && p.depth >= 2 * d0, "-flume_depth", p.depth,
-                       "flume_depth >= 2 d0 = %g m", 2 * d0);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.flat_length) && p.flat_length > 0, "-flume_flat_length", p.flat_length,
-                       "flume_flat_length > 0");
-  MPSFLUME_CHECK_RANGE(comm, p.slope >= 0 && p.slope <= 1, "-flume_slope", p.slope,
-                       "0 (flat channel) or 0 < flume_slope <= 1");
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.runup_height) && p.runup_height >= 0, "-flume_runup_height",
-                       p.runup_height, "flume_runup_height >= 0");
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::depth, p, BoundValues{2 * d0, NAN}));
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::flat_length, p));
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::slope, p));
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::runup_height, p));
+  // Not one interval (0 or d0 to flume_runup_height): its own check, not the table's.
   MPSFLUME_CHECK_RANGE(comm,
                        std::isfinite(p.crest_height) &&
                            (p.crest_height == 0 || (p.crest_height >= d0 && p.crest_height <= p.runup_height)),
                        "-flume_crest_height", p.crest_height,
                        "0 (no crest) or d0 = %g m <= flume_crest_height <= flume_runup_height = %g m", d0,
                        p.runup_height);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.crest_width) && p.crest_width > 0, "-flume_crest_width", p.crest_width,
-                       "flume_crest_width > 0");
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::crest_width, p));
   if (p.crest_height > 0) {
     MPSFLUME_CHECK_RANGE(comm, p.slope > 0, "-flume_slope", p.slope,
                          "0 < flume_slope <= 1 with -flume_crest_height > 0 (the crest tops a slope)");
@@ -154,28 +179,20 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
       "so that the slope top is flume_runup_height above still water",
       min_length);
   if (p.length == 0) p.length = min_length;
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.wall_height) && p.wall_height >= d0, "-flume_wall_height", p.wall_height,
-                       "flume_wall_height >= d0 = %g m", d0);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.paddle_clearance) && p.paddle_clearance >= 0, "-flume_paddle_clearance",
-                       p.paddle_clearance, "flume_paddle_clearance >= 0");
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::wall_height, p, BoundValues{d0, NAN}));
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::paddle_clearance, p));
+  // Not one interval (0 or d0 to flume_depth): its own check, not the table's.
   MPSFLUME_CHECK_RANGE(comm,
                        p.permeable_thickness == 0 || (p.permeable_thickness >= d0 && p.permeable_thickness < p.depth),
                        "-permeable_thickness", p.permeable_thickness,
                        "0 (no layer) or d0 = %g m <= permeable_thickness < flume_depth = %g m", d0, p.depth);
-  if (p.permeable_thickness > 0)
-    MPSFLUME_CHECK_RANGE(comm, p.permeable_start >= p.flat_length && p.permeable_start < p.length, "-permeable_start",
-                         p.permeable_start,
-                         "a point of the slope: flume_flat_length = %g m <= permeable_start < flume_length = %g m",
-                         p.flat_length, p.length);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_cd) && p.permeable_cd > 0, "-permeable_cd", p.permeable_cd,
-                       "permeable_cd > 0");
+  if (p.permeable_thickness > 0) PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::permeable_start, p));
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::permeable_cd, p));
   const double alpha_max = std::max(mps.re_density, mps.re_laplacian);
-  MPSFLUME_CHECK_RANGE(
-      comm, p.permeable_alpha > 0 && p.permeable_alpha <= alpha_max, "-permeable_alpha", p.permeable_alpha,
-      "0 < permeable_alpha <= max(re_density, re_laplacian) = %g (u_bar reads the step's neighbour list)", alpha_max);
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.permeable_grain_size) && p.permeable_grain_size >= 0,
-                       "-permeable_grain_size", p.permeable_grain_size, "0 (d0) or permeable_grain_size > 0");
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::permeable_alpha, p, BoundValues{NAN, alpha_max}));
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::permeable_grain_size, p));
   if (p.permeable_grain_size == 0) p.permeable_grain_size = d0;
+  // Its bound depends on the slope (see the table): its own check, not the table's.
   const double zone_max = p.slope > 0 ? p.length - p.flat_length : p.length;
   MPSFLUME_CHECK_RANGE(comm,
                        std::isfinite(p.damping_length) && p.damping_length >= 0 &&
@@ -183,8 +200,7 @@ PetscErrorCode read_flume_params(MPI_Comm comm, const MpsParams &mps, FlumeParam
                                                 "0 (none) or 0 < damping_length < %g m (the %s)", zone_max, p.slope> 0
                            ? "slope's length"
                            : "channel's length");
-  MPSFLUME_CHECK_RANGE(comm, std::isfinite(p.damping_rate) && p.damping_rate > 0, "-damping_rate", p.damping_rate,
-                       "damping_rate > 0");
+  PetscCall(check_option(comm, kFlumeKeys, &FlumeParams::damping_rate, p));
   PetscFunctionReturn(0);
 }
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "core/check_range.hpp"
-#include "core/integer_options.hpp"
+#include "core/option_table.hpp"
 
 namespace mpsflume {
 
@@ -17,23 +17,29 @@ StandingWaveTheory standing_wave_theory(double length, double depth, PetscInt mo
   return t;
 }
 
+namespace {
+const OptionRow<StandingWaveParams> kStandingWaveKeys[] = {
+    // The bounds from the wave's length and the tank's freeboard need the theory: checked apart.
+    {{"-standing_wave_amplitude",
+      "Amplitude a of the standing wave at the walls, with 2 a / wavelength <= 0.142 tanh(k h) and a < tank_height - "
+      "water_depth",
+      "m", exclusive(0), kNoBound},
+     &StandingWaveParams::amplitude},
+    {{"-standing_wave_mode", "Mode of the standing wave: half wavelengths along the tank", "-", inclusive(1),
+      inclusive(20)},
+     &StandingWaveParams::mode},
+};
+}  // namespace
+
 PetscErrorCode read_standing_wave_params(MPI_Comm comm, bool active, const TankParams &tank, double gravity,
                                          StandingWaveParams &p) {
   PetscFunctionBeginUser;
   PetscOptionsBegin(comm, nullptr, "Standing wave (standing_wave case)", nullptr);
-  PetscCall(PetscOptionsReal(
-      "-standing_wave_amplitude",
-      "Amplitude a of the standing wave at the walls [m], > 0, 2 a / wavelength <= 0.142 tanh(k h), a < tank_height - water_depth",
-      nullptr, p.amplitude, &p.amplitude, nullptr));
-  PetscCall(options_int(PetscOptionsObject, "-standing_wave_mode",
-                        "Mode of the standing wave: half wavelengths along the tank [-], 1 to 20", nullptr, p.mode,
-                        &p.mode, nullptr));
+  PetscCall(read_options(PetscOptionsObject, kStandingWaveKeys, p));
   PetscOptionsEnd();
-  MPSFLUME_CHECK_RANGE(comm, p.mode >= 1 && p.mode <= 20, "-standing_wave_mode", p.mode,
-                       "1 <= standing_wave_mode <= 20");
+  PetscCall(check_option(comm, kStandingWaveKeys, &StandingWaveParams::mode, p));
   if (!active) PetscFunctionReturn(0);
-  MPSFLUME_CHECK_RANGE(comm, p.amplitude > 0 && std::isfinite(p.amplitude), "-standing_wave_amplitude", p.amplitude,
-                       "standing_wave_amplitude > 0");
+  PetscCall(check_option(comm, kStandingWaveKeys, &StandingWaveParams::amplitude, p));
   PetscCheck(gravity > 0, comm, PETSC_ERR_ARG_OUTOFRANGE,
              "Option -gravity = %g: the standing_wave case needs gravity > 0 (its restoring force)", gravity);
   const StandingWaveTheory t = standing_wave_theory(tank.tank_width, tank.water_depth, p.mode, gravity);

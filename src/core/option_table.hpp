@@ -149,4 +149,16 @@ PetscErrorCode check_option(MPI_Comm comm, const OptionRow<P> (&rows)[N], Member
   PetscFunctionReturn(0);
 }
 
+// Collective. The one row filling `member`, its given bounds supplied by the caller: for a
+// bound known from outside P (2 d0 for the flume's depth, which FlumeParams does not hold).
+template <class P, std::size_t N, class Member>
+PetscErrorCode check_option(MPI_Comm comm, const OptionRow<P> (&rows)[N], Member P::*member, const P &p,
+                            const BoundValues &given) {
+  PetscFunctionBeginUser;
+  const OptionRow<P> *row = nullptr;
+  PetscCall(option_table_detail::find_row(comm, rows, member, &row));
+  PetscCall(check_option(comm, row->key, static_cast<double>(p.*member), given));
+  PetscFunctionReturn(0);
+}
+
 }  // namespace mpsflume

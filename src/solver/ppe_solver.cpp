@@ -2,7 +2,8 @@
 
 #include <cstring>
 
-#include "core/integer_options.hpp"
+#include "core/check_range.hpp"
+#include "core/option_table.hpp"
 #include "mps/kernels.hpp"
 
 namespace mpsflume {
@@ -66,6 +67,27 @@ PetscErrorCode insert_fast_preset(double re_laplacian) {
   }
   PetscFunctionReturn(0);
 }
+
+// The solver's real and integer keys, filled from and into PpeSolver's members (their
+// initial values are the defaults).
+struct PpeKeys {
+  PetscInt reuse_steps;
+  PetscReal rebuild_growth;
+};
+
+const OptionRow<PpeKeys> kPpeKeys[] = {
+    {{"-ppe_pc_reuse_steps",
+      "Steps over which one preconditioner set-up is reused (rebuilt on multiples of it and when the rows change; "
+      "checkpoints wait for such a step)",
+      "-", inclusive(1), inclusive(1000)},
+     &PpeKeys::reuse_steps},
+    // 0 (off) or 1 to 100 is not one interval: the table holds 0 to 100, the gap is checked apart.
+    {{"-ppe_pc_rebuild_growth",
+      "With -ppe_pc_reuse_steps > 1: rebuild the preconditioner on the next step once a solve needs more than this "
+      "many times the iterations of the solve right after the last rebuild (0: off, else at least 1)",
+      "-", inclusive(0), inclusive(100)},
+     &PpeKeys::rebuild_growth},
+};
 }  // namespace
 
 PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
@@ -75,20 +97,14 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
   PetscInt storage_choice = 0;
   const char *presets[] = {"fast", "petsc"};
   PetscInt preset_choice = 0;
+  PpeKeys keys{reuse_steps_, rebuild_growth_};
   PetscOptionsBegin(comm, nullptr, "Pressure Poisson solver", nullptr);
-  PetscCall(options_int(PetscOptionsObject, "-ppe_pc_reuse_steps",
-                        "Steps over which one preconditioner set-up is reused (rebuilt on multiples of it and "
-                        "when the rows change; checkpoints wait for such a step) [-], 1 to 1000",
-                        nullptr, reuse_steps_, &reuse_steps_, nullptr));
+  PetscCall(read_option(PetscOptionsObject, kPpeKeys, &PpeKeys::reuse_steps, keys));
   PetscCall(PetscOptionsEList("-ppe_mat_type",
                               "Storage of the Poisson matrix: auto (hypre's own when -pc_type is hypre, else aij), "
                               "aij (PETSc's; hypre converts a copy), or hypre",
                               nullptr, storages, 3, storages[0], &storage_choice, nullptr));
-  PetscCall(PetscOptionsReal("-ppe_pc_rebuild_growth",
-                             "With -ppe_pc_reuse_steps > 1: rebuild the preconditioner on the next step once a solve "
-                             "needs more than this many times the iterations of the solve right after the last "
-                             "rebuild [-], 0 (off) or >= 1",
-                             nullptr, rebuild_growth_, &rebuild_growth_, nullptr));
+  PetscCall(read_option(PetscOptionsObject, kPpeKeys, &PpeKeys::rebuild_growth, keys));
   PetscCall(PetscOptionsEList("-ppe_preset",
                               "Built-in BoomerAMG, preconditioner-matrix and stopping-norm choices under the user's "
                               "own -pc_hypre_*, -ppe_pc_radius and -ksp_norm_type keys: fast (HMIS, ext+i with P_max "
@@ -98,6 +114,7 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
                               nullptr, presets, 2, presets[0], &preset_choice, nullptr));
   // Before -ppe_pc_radius is read: the preset gives that key its default.
   if (preset_choice == 0) PetscCall(insert_fast_preset(re_laplacian));
+  // Not in kPpeKeys: 0 (off) or 1.5 up to re_laplacian, its own help text and check.
   PetscCall(PetscOptionsReal("-ppe_pc_radius",
                              "Build the preconditioner on the Laplacian of this smaller radius (same particles, same "
                              "rows) while CG solves the system at re_laplacian; 0 builds it on the system itself "
@@ -109,13 +126,12 @@ PetscErrorCode PpeSolver::create(MPI_Comm comm, double re_laplacian) {
              "Option -ppe_pc_radius = %g is out of range: allowed 0 (off) or 1.5 <= ppe_pc_radius < re_laplacian "
              "(%g here)",
              (double)pc_radius_, re_laplacian);
-  PetscCheck(reuse_steps_ >= 1 && reuse_steps_ <= 1000, comm, PETSC_ERR_ARG_OUTOFRANGE,
-             "Option -ppe_pc_reuse_steps = %d is out of range: allowed 1 <= ppe_pc_reuse_steps <= 1000",
-             (int)reuse_steps_);
-  PetscCheck(rebuild_growth_ == 0.0 || (rebuild_growth_ >= 1.0 && rebuild_growth_ <= 100.0), comm,
-             PETSC_ERR_ARG_OUTOFRANGE,
-             "Option -ppe_pc_rebuild_growth = %g is out of range: allowed 0 (off) or 1 <= ppe_pc_rebuild_growth <= 100",
-             (double)rebuild_growth_);
+  reuse_steps_ = keys.reuse_steps;
+  rebuild_growth_ = keys.rebuild_growth;
+  // The gap first, in full, so that its error names the whole allowed set.
+  MPSFLUME_CHECK_RANGE(comm, rebuild_growth_ == 0.0 || (rebuild_growth_ >= 1.0 && rebuild_growth_ <= 100.0),
+                       "-ppe_pc_rebuild_growth", rebuild_growth_, "0 (off) or 1 <= ppe_pc_rebuild_growth <= 100");
+  PetscCall(check_options(comm, kPpeKeys, keys));
   PetscCall(make_ksp());
   PC pc;
   PetscCall(KSPGetPC(ksp_, &pc));

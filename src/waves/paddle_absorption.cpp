@@ -4,8 +4,34 @@
 #include <stdexcept>
 
 #include "core/check_range.hpp"
+#include "core/option_table.hpp"
 
 namespace mpsflume {
+
+namespace {
+// The active absorption's real keys; the mode, a choice, is read before them.
+const OptionRow<PaddleAbsorptionParams> kPaddleAbsorptionKeys[] = {
+    {{"-paddle_absorption_filter_time", "Low-pass time constant of the measured elevation error (0: no filter)", "s",
+      inclusive(0), inclusive(1)},
+     &PaddleAbsorptionParams::filter_time},
+    // 0 (none) or 0.5 to 1000 is not one interval: the table holds 0 to 1000, the gap is checked apart.
+    {{"-paddle_absorption_mean_time",
+      "Time constant of the slow mean taken off the elevation error (0: none, else at least 0.5)", "s", inclusive(0),
+      inclusive(1000)},
+     &PaddleAbsorptionParams::mean_time},
+    // 0 (none) or 1 to 1000 is not one interval: the table holds 0 to 1000, the gap is checked apart.
+    {{"-paddle_absorption_drift_time",
+      "Time constant pulling the correction displacement back to the target path (0: none, else at least 1)", "s",
+      inclusive(0), inclusive(1000)},
+     &PaddleAbsorptionParams::drift_time},
+    {{"-paddle_absorption_gauge_offset", "Distance of the absorption gauge in front of the paddle face", "d0",
+      inclusive(1), inclusive(20)},
+     &PaddleAbsorptionParams::gauge_offset},
+    {{"-paddle_absorption_gain", "Factor on the correction velocity (0: the paddle measures but does not correct)", "-",
+      inclusive(0), inclusive(2)},
+     &PaddleAbsorptionParams::gain},
+};
+}  // namespace
 
 PetscErrorCode read_paddle_absorption_params(MPI_Comm comm, PaddleAbsorptionParams &p) {
   PetscFunctionBeginUser;
@@ -16,37 +42,17 @@ PetscErrorCode read_paddle_absorption_params(MPI_Comm comm, PaddleAbsorptionPara
       "-paddle_absorption",
       "Paddle correction from the elevation measured at its face: none or linear (shallow-water absorption)", nullptr,
       modes, 2, modes[which], &which, nullptr));
-  PetscCall(PetscOptionsReal("-paddle_absorption_filter_time",
-                             "Low-pass time constant of the measured elevation error [s], 0 (no filter) to 1", nullptr,
-                             p.filter_time, &p.filter_time, nullptr));
-  PetscCall(
-      PetscOptionsReal("-paddle_absorption_mean_time",
-                       "Time constant of the slow mean taken off the elevation error [s], 0 (none) or 0.5 to 1000",
-                       nullptr, p.mean_time, &p.mean_time, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-paddle_absorption_drift_time",
-      "Time constant pulling the correction displacement back to the target path [s], 0 (none) or 1 to 1000", nullptr,
-      p.drift_time, &p.drift_time, nullptr));
-  PetscCall(PetscOptionsReal("-paddle_absorption_gauge_offset",
-                             "Distance of the absorption gauge in front of the paddle face [d0], 1 to 20", nullptr,
-                             p.gauge_offset, &p.gauge_offset, nullptr));
-  PetscCall(PetscOptionsReal("-paddle_absorption_gain",
-                             "Factor on the correction velocity [-], 0 (the paddle measures but does not correct) to 2",
-                             nullptr, p.gain, &p.gain, nullptr));
+  PetscCall(read_options(PetscOptionsObject, kPaddleAbsorptionKeys, p));
   PetscOptionsEnd();
   p.mode = modes[which];
-  MPSFLUME_CHECK_RANGE(comm, p.filter_time >= 0 && p.filter_time <= 1, "-paddle_absorption_filter_time", p.filter_time,
-                       "0 <= paddle_absorption_filter_time <= 1 s");
+  // The two keys with a gap first, in full, so that their error names the whole allowed set.
   MPSFLUME_CHECK_RANGE(comm, p.mean_time == 0 || (p.mean_time >= 0.5 && p.mean_time <= 1000),
                        "-paddle_absorption_mean_time", p.mean_time,
                        "0 (none) or 0.5 <= paddle_absorption_mean_time <= 1000 s");
   MPSFLUME_CHECK_RANGE(comm, p.drift_time == 0 || (p.drift_time >= 1 && p.drift_time <= 1000),
                        "-paddle_absorption_drift_time", p.drift_time,
                        "0 (none) or 1 <= paddle_absorption_drift_time <= 1000 s");
-  MPSFLUME_CHECK_RANGE(comm, p.gauge_offset >= 1 && p.gauge_offset <= 20, "-paddle_absorption_gauge_offset",
-                       p.gauge_offset, "1 <= paddle_absorption_gauge_offset <= 20 (d0)");
-  MPSFLUME_CHECK_RANGE(comm, p.gain >= 0 && p.gain <= 2, "-paddle_absorption_gain", p.gain,
-                       "0 <= paddle_absorption_gain <= 2");
+  PetscCall(check_options(comm, kPaddleAbsorptionKeys, p));
   PetscFunctionReturn(0);
 }
 

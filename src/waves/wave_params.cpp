@@ -5,7 +5,7 @@
 #include <string>
 
 #include "core/check_range.hpp"
-#include "core/integer_options.hpp"
+#include "core/option_table.hpp"
 
 namespace mpsflume {
 
@@ -26,6 +26,48 @@ PetscErrorCode refuse_unlisted(MPI_Comm comm, const char *key, const char *const
   }
   SETERRQ(comm, PETSC_ERR_USER_INPUT, "Unknown option %s for %s. Available options: %s", value, key, names.c_str());
 }
+
+// The waves' real and integer keys, read among the choices and the flag (read_wave_params).
+const OptionRow<WaveParams> kWaveKeys[] = {
+    {{"-wave_height", "Local wave height at the wavemaker depth (0: from -wave_height_offshore)", "m", inclusive(0),
+      kNoBound},
+     &WaveParams::height},
+    {{"-wave_height_offshore", "Offshore (deep-water) wave height H0, shoaled to the wavemaker depth by linear theory",
+      "m", inclusive(0), kNoBound},
+     &WaveParams::height_offshore},
+    {{"-wave_period", "Wave period (cnoidal, regular)", "s", exclusive(0), kNoBound}, &WaveParams::period},
+    {{"-wave_order",
+      "Order of -wave_type regular: 1 (Airy wave, sinusoidal piston) or 2 (second-order Stokes wave, piston with "
+      "Madsen's second-order correction)",
+      "-", inclusive(1), inclusive(2)},
+     &WaveParams::order},
+    {{"-wave_ramp_periods", "Smooth start of the paddle over this many periods (irregular: peak periods)", "-",
+      inclusive(0), inclusive(10)},
+     &WaveParams::ramp_periods},
+    // > 0 with -wave_type irregular and <= 0.6 flume_depth need the type and the depth: checked apart.
+    {{"-wave_hm0",
+      "Target spectral significant wave height 4 sqrt(m0) at the wavemaker (irregular: > 0 and <= 0.6 flume_depth)",
+      "m", inclusive(0), kNoBound},
+     &WaveParams::hm0},
+    // kp flume_depth from 0.3 to 6 needs the depth: checked apart (check_irregular_wave).
+    {{"-wave_tp", "Peak period (irregular), with kp flume_depth from 0.3 to 6", "s", exclusive(0), kNoBound},
+     &WaveParams::tp},
+    {{"-wave_gamma", "JONSWAP peak enhancement factor (irregular, jonswap)", "-", inclusive(1), inclusive(10)},
+     &WaveParams::gamma},
+    {{"-wave_seed",
+      "Seed of the component phases (irregular); the same seed gives the same sea on any rank count and after a "
+      "restart",
+      "-", inclusive(0), kNoBound},
+     &WaveParams::seed},
+    {{"-wave_components", "Number of frequency components from 0.5 to 3 times the peak frequency (irregular)", "-",
+      inclusive(1), inclusive(10000)},
+     &WaveParams::components},
+    {{"-wave_paddle_gain",
+      "Stroke calibration: the paddle moves this times the theory's path, and an absorbing paddle aims at this times "
+      "the theory's elevation",
+      "-", inclusive(0.5), inclusive(2)},
+     &WaveParams::paddle_gain},
+};
 }  // namespace
 
 PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
@@ -46,67 +88,27 @@ PetscErrorCode read_wave_params(MPI_Comm comm, WaveParams &p) {
       "-wave_type",
       "Piston wavemaker theory: none, cnoidal, solitary, irregular (a random sea from -wave_spectrum) or regular (Airy or second-order Stokes, -wave_order)",
       nullptr, types, n_types, types[which], &which, nullptr));
-  PetscCall(PetscOptionsReal("-wave_height",
-                             "Local wave height at the wavemaker depth [m], >= 0 (0: from -wave_height_offshore)",
-                             nullptr, p.height, &p.height, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-wave_height_offshore",
-      "Offshore (deep-water) wave height H0, shoaled to the wavemaker depth by linear theory [m], >= 0", nullptr,
-      p.height_offshore, &p.height_offshore, nullptr));
-  PetscCall(PetscOptionsReal("-wave_period", "Wave period (cnoidal, regular) [s], > 0", nullptr, p.period, &p.period,
-                             nullptr));
-  PetscCall(options_int(
-      PetscOptionsObject, "-wave_order",
-      "Order of -wave_type regular: 1 (Airy wave, sinusoidal piston) or 2 (second-order Stokes wave, piston with Madsen's second-order correction) [-]",
-      nullptr, p.order, &p.order, nullptr));
-  PetscCall(PetscOptionsReal("-wave_ramp_periods",
-                             "Smooth start of the paddle over this many periods (irregular: peak periods) [-], 0 to 10",
-                             nullptr, p.ramp_periods, &p.ramp_periods, nullptr));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::height, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::height_offshore, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::period, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::order, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::ramp_periods, p));
   PetscCall(PetscOptionsBool("-wave_allow_breaking",
                              "Allow a wave height above the breaking limit 0.78 h at the wavemaker", nullptr, allow,
                              &allow, nullptr));
   PetscCall(PetscOptionsEList("-wave_spectrum", "Spectrum of -wave_type irregular: jonswap or pm (Pierson-Moskowitz)",
                               nullptr, spectra, 2, spectra[spectrum], &spectrum, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-wave_hm0",
-      "Target spectral significant wave height 4 sqrt(m0) at the wavemaker (irregular) [m], > 0 and <= 0.6 flume_depth",
-      nullptr, p.hm0, &p.hm0, nullptr));
-  PetscCall(PetscOptionsReal("-wave_tp", "Peak period (irregular) [s], > 0, with kp flume_depth from 0.3 to 6", nullptr,
-                             p.tp, &p.tp, nullptr));
-  PetscCall(PetscOptionsReal("-wave_gamma", "JONSWAP peak enhancement factor (irregular, jonswap) [-], 1 to 10",
-                             nullptr, p.gamma, &p.gamma, nullptr));
-  PetscCall(options_int(
-      PetscOptionsObject, "-wave_seed",
-      "Seed of the component phases (irregular); the same seed gives the same sea on any rank count and after a restart [-], >= 0",
-      nullptr, p.seed, &p.seed, nullptr));
-  PetscCall(
-      options_int(PetscOptionsObject, "-wave_components",
-                  "Number of frequency components from 0.5 to 3 times the peak frequency (irregular) [-], 1 to 10000",
-                  nullptr, p.components, &p.components, nullptr));
-  PetscCall(PetscOptionsReal(
-      "-wave_paddle_gain",
-      "Stroke calibration: the paddle moves this times the theory's path, and an absorbing paddle aims at this times the theory's elevation [-], 0.5 to 2",
-      nullptr, p.paddle_gain, &p.paddle_gain, nullptr));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::hm0, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::tp, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::gamma, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::seed, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::components, p));
+  PetscCall(read_option(PetscOptionsObject, kWaveKeys, &WaveParams::paddle_gain, p));
   PetscOptionsEnd();
   p.type = types[which];
   p.spectrum = spectra[spectrum];
   p.allow_breaking = allow == PETSC_TRUE;
-  MPSFLUME_CHECK_RANGE(comm, p.height >= 0 && std::isfinite(p.height), "-wave_height", p.height, "wave_height >= 0");
-  MPSFLUME_CHECK_RANGE(comm, p.height_offshore >= 0 && std::isfinite(p.height_offshore), "-wave_height_offshore",
-                       p.height_offshore, "wave_height_offshore >= 0");
-  MPSFLUME_CHECK_RANGE(comm, p.paddle_gain >= 0.5 && p.paddle_gain <= 2, "-wave_paddle_gain", p.paddle_gain,
-                       "0.5 <= wave_paddle_gain <= 2");
-  MPSFLUME_CHECK_RANGE(comm, p.period > 0 && std::isfinite(p.period), "-wave_period", p.period, "wave_period > 0");
-  MPSFLUME_CHECK_RANGE(comm, p.ramp_periods >= 0 && p.ramp_periods <= 10, "-wave_ramp_periods", p.ramp_periods,
-                       "0 <= wave_ramp_periods <= 10");
-  MPSFLUME_CHECK_RANGE(comm, p.order == 1 || p.order == 2, "-wave_order", p.order, "wave_order 1 or 2");
-  MPSFLUME_CHECK_RANGE(comm, p.tp > 0 && std::isfinite(p.tp), "-wave_tp", p.tp, "wave_tp > 0");
-  MPSFLUME_CHECK_RANGE(comm, p.gamma >= 1 && p.gamma <= 10, "-wave_gamma", p.gamma, "1 <= wave_gamma <= 10");
-  MPSFLUME_CHECK_RANGE(comm, p.seed >= 0, "-wave_seed", p.seed, "wave_seed >= 0");
-  MPSFLUME_CHECK_RANGE(comm, p.components >= 1 && p.components <= 10000, "-wave_components", p.components,
-                       "1 <= wave_components <= 10000");
-  MPSFLUME_CHECK_RANGE(comm, p.hm0 >= 0 && std::isfinite(p.hm0), "-wave_hm0", p.hm0,
-                       "wave_hm0 >= 0 (> 0 with -wave_type irregular)");
+  PetscCall(check_options(comm, kWaveKeys, p));
   PetscCheck(p.type != "irregular" || p.hm0 > 0, comm, PETSC_ERR_ARG_WRONG,
              "Option -wave_type irregular needs -wave_hm0 > 0");
   PetscCheck(p.type == "none" || p.type == "irregular" || p.height > 0 || p.height_offshore > 0, comm,
