@@ -12,8 +12,8 @@
 #include <petscsys.h>
 
 #include "cases/flume_case.hpp"
+#include "core/csv_table.hpp"
 #include "core/particles.hpp"
-#include "io/csv_table.hpp"
 #include "waves/paddle_absorption.hpp"
 #include "waves/piston_wavemaker.hpp"
 

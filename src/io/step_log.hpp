@@ -10,9 +10,9 @@
 #include <mpi.h>
 #include <petscsys.h>
 
+#include "core/csv_table.hpp"
 #include "core/params.hpp"
 #include "core/particles.hpp"
-#include "io/csv_table.hpp"
 
 namespace mpsflume {
 

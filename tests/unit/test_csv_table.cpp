@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "io/csv_table.hpp"
+#include "core/csv_table.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "io/csv_table.hpp"
+#include "core/csv_table.hpp"
 
 #include <filesystem>
 #include <utility>
