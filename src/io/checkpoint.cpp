@@ -22,16 +22,6 @@ std::string join_lines(const std::vector<XdmfWriter::Step> &steps) {
   return s;
 }
 
-template <typename Map>
-PetscErrorCode lookup(const Map &m, const char *name, const std::string &path, typename Map::mapped_type *value) {
-  PetscFunctionBeginUser;
-  const auto it = m.find(name);
-  PetscCheck(it != m.end(), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s has no /state/%s", path.c_str(),
-             name);
-  *value = it->second;
-  PetscFunctionReturn(0);
-}
-
 H5State to_h5(const RunState &s) {
   H5State h;
   h.ints = {{"format_version", kFormatVersion},
@@ -104,19 +94,19 @@ H5State to_h5(const RunState &s) {
 PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   PetscFunctionBeginUser;
   std::int64_t version = 0;
-  PetscCall(lookup(h.ints, "format_version", path, &version));
+  PetscCall(checkpoint_entry(h.ints, "format_version", path, &version));
   PetscCheck(version == kFormatVersion, PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED,
              "checkpoint %s has format version %lld; this mpsflume reads version %lld", path.c_str(),
              static_cast<long long>(version), static_cast<long long>(kFormatVersion));
   std::int64_t repartitions = 0;
-  PetscCall(lookup(h.ints, "step", path, &s.step));
-  PetscCall(lookup(h.ints, "outputs", path, &s.outputs));
-  PetscCall(lookup(h.ints, "ppe_iterations_sum", path, &s.ppe_iterations_sum));
-  PetscCall(lookup(h.ints, "ppe_iterations_max", path, &s.ppe_iterations_max));
-  PetscCall(lookup(h.ints, "last_ppe_iterations", path, &s.last_ppe_iterations));
-  PetscCall(lookup(h.ints, "restarts", path, &s.restarts));
-  PetscCall(lookup(h.ints, "step_log_bytes", path, &s.step_log_bytes));
-  PetscCall(lookup(h.ints, "wall_reflections", path, &s.wall_reflections));
+  PetscCall(checkpoint_entry(h.ints, "step", path, &s.step));
+  PetscCall(checkpoint_entry(h.ints, "outputs", path, &s.outputs));
+  PetscCall(checkpoint_entry(h.ints, "ppe_iterations_sum", path, &s.ppe_iterations_sum));
+  PetscCall(checkpoint_entry(h.ints, "ppe_iterations_max", path, &s.ppe_iterations_max));
+  PetscCall(checkpoint_entry(h.ints, "last_ppe_iterations", path, &s.last_ppe_iterations));
+  PetscCall(checkpoint_entry(h.ints, "restarts", path, &s.restarts));
+  PetscCall(checkpoint_entry(h.ints, "step_log_bytes", path, &s.step_log_bytes));
+  PetscCall(checkpoint_entry(h.ints, "wall_reflections", path, &s.wall_reflections));
   // Optional: a checkpoint from before escaped water or paddle absorption had none
   // to continue (the paddle then has no correction).
   const auto optional_int = [&h](const char *name, std::int64_t fallback) {
@@ -132,25 +122,25 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   const auto esc_id = h.int_arrays.find("escaped_first_id");
   if (esc_id != h.int_arrays.end()) {
     std::vector<double> et, ex, ey;
-    PetscCall(lookup(h.real_arrays, "escaped_first_time", path, &et));
-    PetscCall(lookup(h.real_arrays, "escaped_first_x", path, &ex));
-    PetscCall(lookup(h.real_arrays, "escaped_first_y", path, &ey));
+    PetscCall(checkpoint_entry(h.real_arrays, "escaped_first_time", path, &et));
+    PetscCall(checkpoint_entry(h.real_arrays, "escaped_first_x", path, &ex));
+    PetscCall(checkpoint_entry(h.real_arrays, "escaped_first_y", path, &ey));
     PetscCheck(et.size() == esc_id->second.size() && ex.size() == et.size() && ey.size() == et.size(), PETSC_COMM_SELF,
                PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s: the escaped-particle arrays differ in length", path.c_str());
     for (std::size_t k = 0; k < et.size(); ++k) s.escaped.first.push_back({et[k], esc_id->second[k], ex[k], ey[k]});
   }
-  PetscCall(lookup(h.ints, "ranks", path, &s.ranks));
-  PetscCall(lookup(h.ints, "repartitions", path, &repartitions));
-  PetscCall(lookup(h.ints, "moved_global", path, &s.decomposition.moved_global));
+  PetscCall(checkpoint_entry(h.ints, "ranks", path, &s.ranks));
+  PetscCall(checkpoint_entry(h.ints, "repartitions", path, &repartitions));
+  PetscCall(checkpoint_entry(h.ints, "moved_global", path, &s.decomposition.moved_global));
   s.decomposition.repartitions = static_cast<PetscInt>(repartitions);
-  PetscCall(lookup(h.reals, "time", path, &s.time));
-  PetscCall(lookup(h.reals, "dt", path, &s.dt));
-  PetscCall(lookup(h.reals, "next_output", path, &s.next_output));
-  PetscCall(lookup(h.reals, "next_probe", path, &s.next_probe));
-  PetscCall(lookup(h.reals, "next_checkpoint", path, &s.next_checkpoint));
-  PetscCall(lookup(h.reals, "max_speed", path, &s.max_speed));
-  PetscCall(lookup(h.reals, "wall_elapsed", path, &s.wall_elapsed));
-  PetscCall(lookup(h.reals, "wavemaker_position", path, &s.wavemaker_position));
+  PetscCall(checkpoint_entry(h.reals, "time", path, &s.time));
+  PetscCall(checkpoint_entry(h.reals, "dt", path, &s.dt));
+  PetscCall(checkpoint_entry(h.reals, "next_output", path, &s.next_output));
+  PetscCall(checkpoint_entry(h.reals, "next_probe", path, &s.next_probe));
+  PetscCall(checkpoint_entry(h.reals, "next_checkpoint", path, &s.next_checkpoint));
+  PetscCall(checkpoint_entry(h.reals, "max_speed", path, &s.max_speed));
+  PetscCall(checkpoint_entry(h.reals, "wall_elapsed", path, &s.wall_elapsed));
+  PetscCall(checkpoint_entry(h.reals, "wavemaker_position", path, &s.wavemaker_position));
   // Optional: a checkpoint from before paddle absorption has a paddle without a correction.
   s.paddle_error_filtered = optional_real("paddle_error_filtered", 0.0);
   s.paddle_error_mean = optional_real("paddle_error_mean", 0.0);
@@ -159,19 +149,19 @@ PetscErrorCode from_h5(const H5State &h, const std::string &path, RunState &s) {
   s.paddle_eta_measured = optional_real("paddle_eta_measured", 0.0);
   s.paddle_eta_target = optional_real("paddle_eta_target", 0.0);
   s.paddle_bytes = optional_int("paddle_bytes", -1);
-  PetscCall(lookup(h.reals, "imbalance", path, &s.decomposition.imbalance));
+  PetscCall(checkpoint_entry(h.reals, "imbalance", path, &s.decomposition.imbalance));
   std::vector<std::int64_t> owner, rb_step, rb_moved, out_n;
   std::vector<double> rb_before, rb_after, out_time;
-  PetscCall(lookup(h.int_arrays, "block_owner", path, &owner));
-  PetscCall(lookup(h.int_arrays, "rank_rows", path, &s.rank_rows));
-  PetscCall(lookup(h.int_arrays, "rebalance_step", path, &rb_step));
-  PetscCall(lookup(h.int_arrays, "rebalance_moved", path, &rb_moved));
-  PetscCall(lookup(h.real_arrays, "rebalance_imbalance_before", path, &rb_before));
-  PetscCall(lookup(h.real_arrays, "rebalance_imbalance_after", path, &rb_after));
-  PetscCall(lookup(h.real_arrays, "output_time", path, &out_time));
-  PetscCall(lookup(h.int_arrays, "output_n_global", path, &out_n));
+  PetscCall(checkpoint_entry(h.int_arrays, "block_owner", path, &owner));
+  PetscCall(checkpoint_entry(h.int_arrays, "rank_rows", path, &s.rank_rows));
+  PetscCall(checkpoint_entry(h.int_arrays, "rebalance_step", path, &rb_step));
+  PetscCall(checkpoint_entry(h.int_arrays, "rebalance_moved", path, &rb_moved));
+  PetscCall(checkpoint_entry(h.real_arrays, "rebalance_imbalance_before", path, &rb_before));
+  PetscCall(checkpoint_entry(h.real_arrays, "rebalance_imbalance_after", path, &rb_after));
+  PetscCall(checkpoint_entry(h.real_arrays, "output_time", path, &out_time));
+  PetscCall(checkpoint_entry(h.int_arrays, "output_n_global", path, &out_n));
   std::string files;
-  PetscCall(lookup(h.strings, "output_files", path, &files));
+  PetscCall(checkpoint_entry(h.strings, "output_files", path, &files));
   s.block_owner.assign(owner.begin(), owner.end());
   PetscCheck(
       rb_moved.size() == rb_step.size() && rb_before.size() == rb_step.size() && rb_after.size() == rb_step.size(),

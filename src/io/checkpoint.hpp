@@ -25,6 +25,19 @@
 
 namespace mpsflume {
 
+// The entry `name` of one of a checkpoint's /state maps (H5State's ints, reals, ...), or an
+// error naming the file and the missing entry: the one lookup of the checkpoint and the monitors.
+template <typename Map>
+PetscErrorCode checkpoint_entry(const Map &m, const char *name, const std::string &path,
+                                typename Map::mapped_type *value) {
+  PetscFunctionBeginUser;
+  const auto it = m.find(name);
+  PetscCheck(it != m.end(), PETSC_COMM_SELF, PETSC_ERR_FILE_UNEXPECTED, "checkpoint %s has no /state/%s", path.c_str(),
+             name);
+  *value = it->second;
+  PetscFunctionReturn(0);
+}
+
 // Everything besides the particles that the time loop carries from one step to the next,
 // and the records that the outputs and summary of the continued run need.
 struct RunState {
