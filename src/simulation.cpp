@@ -77,6 +77,10 @@ PetscErrorCode Simulation::initialize() {
         paddle_.setup(comm_, std::move(wavemaker), opt_.absorption, layout_.depth, opt_.mps.gravity, opt_.wave.period));
   }
   PetscCall(setup_monitors());
+  // A restarted run's modules take their state back before any file is opened or particle
+  // counted (check_restart_count needs the escaped total).
+  if (!opt_.checkpoint.restart.empty())
+    PetscCall(modules_.restore_state(module_context(restart_state_.time), restart_state_.modules));
   // A restart continues from the checkpoint's positions, which already carry the nudge.
   if (opt_.checkpoint.restart.empty())
     perturb_fluid_positions(p_, opt_.mps.perturb_positions, static_cast<std::uint64_t>(opt_.mps.perturb_seed));
@@ -255,7 +259,7 @@ PetscErrorCode Simulation::setup_monitors() {
   const CaseOptions &c = opt_.case_options;
   const MonitorContext ctx{
       comm_, rank_, c.type, &p_, &opt_.mps, &c_, &geometry_, c.type == "flume" ? &layout_ : nullptr, &c.tank};
-  return monitors_.setup(ctx, restart_state_.modules, opt_.checkpoint.restart);
+  return monitors_.setup(ctx);
 }
 
 PetscErrorCode Simulation::record_probes() {

@@ -10,6 +10,7 @@
 #include "boundary/escape_tracker.hpp"
 #include "boundary/paddle_drive.hpp"
 #include "boundary/wall_putback.hpp"
+#include "core/checkpointed_module.hpp"
 #include "core/csv_table.hpp"
 #include "core/log_events.hpp"
 #include "core/particles.hpp"
@@ -94,7 +95,8 @@ class Simulation {
   // The CSV series open on rank 0 only (the other ranks' tables take rows as no-ops), afresh or,
   // continuing a run in place, at the sizes its checkpoint recorded.
   PetscErrorCode open_csv_series(bool continue_series);
-  // Checkpoint and restart (simulation_checkpoint.cpp).
+  // Checkpoint and restart (simulation_checkpoint.cpp). What modules_ need of the run at t.
+  CheckpointContext module_context(double t) const;
   PetscErrorCode restore_from_checkpoint(Particles &&restored, bool same_layout);
   PetscErrorCode checkpoint_if_due(bool *stop);
   PetscErrorCode write_checkpoint_now();
@@ -113,6 +115,8 @@ class Simulation {
   EscapeTracker escapes_;  // -escaped_particles: the policy and the removals
   // Every -probe_interval of simulated time the monitors sample (and paddle.csv takes a row).
   MonitorSet monitors_;
+  // The modules above that keep state of their own in a checkpoint, in the order they save it.
+  CheckpointedModules modules_{{&escapes_, &paddle_, &putback_, &monitors_}};
   MpsConstants c_;
   // The scheme's choices, each resolved once in read_options with the scratch it keeps: the
   // source of -ppe_source, the form of -pressure_gradient, the rule of -free_surface,

@@ -8,6 +8,16 @@
 
 namespace mpsflume {
 
+CheckpointContext Simulation::module_context(double t) const {
+  CheckpointContext ctx;
+  ctx.comm = comm_;
+  ctx.rank = rank_;
+  ctx.t = t;
+  ctx.output_dir = opt_.out.output_dir;
+  ctx.path = opt_.checkpoint.restart;
+  return ctx;
+}
+
 PetscErrorCode Simulation::open_csv_series(bool continue_series) {
   PetscFunctionBeginUser;
   const auto open_on_root = [&]() -> PetscErrorCode {
@@ -15,8 +25,9 @@ PetscErrorCode Simulation::open_csv_series(bool continue_series) {
     const RunState &r = restart_state_;
     // The size each series had at the checkpoint when this run continues one, else -1: afresh.
     PetscCall(step_log_.open(opt_.out.output_dir, continue_series ? r.step_log_bytes : -1));
-    PetscCall(paddle_.open_csv(opt_.out.output_dir, continue_series ? &r.modules : nullptr));
-    PetscCall(monitors_.open_series(opt_.out.output_dir, continue_series ? &r.modules : nullptr));
+    CheckpointContext ctx = module_context(r.time);
+    ctx.continued = continue_series ? &r.modules : nullptr;
+    PetscCall(modules_.open_series(ctx));
     PetscFunctionReturn(0);
   };
   const PetscErrorCode opened = rank_ == 0 ? open_on_root() : 0;
@@ -31,15 +42,13 @@ PetscErrorCode Simulation::open_csv_series(bool continue_series) {
 PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool same_layout) {
   PetscFunctionBeginUser;
   const RunState &r = restart_state_;
-  PetscCall(escapes_.restore_state(r.modules, opt_.checkpoint.restart));  // global, held by every rank
+  // The escaped total, global and held by every rank, is back already (initialize()).
   PetscCall(check_restart_count(comm_, opt_.checkpoint.restart, r, escapes_.record().removed, p_));
   p_ = std::move(restored);
   restore_progress(r, run_);
   // Before the particles are binned or partitioned: a NaN coordinate would index no cell.
   PetscCall(check_state(opt_.checkpoint.restart));
   PetscCall(restore_decomposition(r, same_layout, p_, decomp_));
-  PetscCall(paddle_.restore_state(comm_, r.modules, opt_.checkpoint.restart, run_.t));
-  PetscCall(putback_.restore_state(r.modules, opt_.checkpoint.restart, rank_));
   last_checkpoint_ = opt_.checkpoint.restart;
   PetscCall(restore_xdmf_index(comm_, r, opt_.out.output_dir, *xdmf_));
   restarted_ = true;
@@ -55,12 +64,11 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   ckpt_schedule_.written(run_.t);  // first, so that the checkpoint holds the next time, not this one
   RunState s;
   save_run_state(run_, ckpt_schedule_.next_time(), decomp_, *xdmf_, rank_ == 0 ? step_log_.bytes() : -1, s);
-  escapes_.save_state(s.modules);
   std::vector<std::string> series_keys;
-  paddle_.save_state(rank_, run_.t, s.modules, &series_keys);
-  monitors_.save_state(rank_, s.modules, &series_keys);
+  CheckpointContext ctx = module_context(run_.t);
+  ctx.series_keys = &series_keys;
+  PetscCall(modules_.save_state(ctx, s.modules));  // collective: the put-backs are summed
   PetscCall(agree_with_rank_0(comm_, series_keys, s));
-  PetscCall(putback_.save_state(comm_, s.modules));
   PetscCall(write_checkpoint(comm_, opt_.out.output_dir, p_, s, options_text_, 2, &last_checkpoint_));
   PetscCall(PetscLogEventEnd(ev_.output, 0, 0, 0, 0));
   PetscCall(PetscPrintf(comm_, "  step %" PetscInt_FMT ", t = %.6f s: checkpoint %s\n", run_.step, run_.t,

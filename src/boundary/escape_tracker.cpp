@@ -20,7 +20,7 @@ std::string EscapeTracker::outside_hint(bool crest) const {
                : " (-escaped_particles remove takes fluid that leaves out of the run instead)";
 }
 
-void EscapeTracker::save_state(H5State &state) const {
+PetscErrorCode EscapeTracker::save_state(const CheckpointContext & /*ctx*/, H5State &state) {
   state.ints["escaped_removed"] = record_.removed;
   auto &ids = state.int_arrays["escaped_first_id"];
   auto &times = state.real_arrays["escaped_first_time"];
@@ -32,10 +32,12 @@ void EscapeTracker::save_state(H5State &state) const {
     xs.push_back(e.x);
     ys.push_back(e.y);
   }
+  return 0;
 }
 
-PetscErrorCode EscapeTracker::restore_state(const H5State &state, const std::string &path) {
+PetscErrorCode EscapeTracker::restore_state(const CheckpointContext &ctx, const H5State &state) {
   PetscFunctionBeginUser;
+  const std::string &path = ctx.path;
   record_ = EscapeRecord{};
   record_.removed = state_value_or(state, "escaped_removed", std::int64_t{0});
   const auto ids = state.int_arrays.find("escaped_first_id");

@@ -11,13 +11,14 @@
 #include <petscsys.h>
 
 #include "boundary/escaped_particles.hpp"
+#include "core/checkpointed_module.hpp"
 #include "core/domain_box.hpp"
 #include "core/named_state.hpp"
 #include "core/particles.hpp"
 
 namespace mpsflume {
 
-class EscapeTracker {
+class EscapeTracker : public CheckpointedModule {
  public:
   // -escaped_particles, inside the options block -help lists it in.
   PetscErrorCode read_options(PetscOptionItems *PetscOptionsObject);
@@ -40,11 +41,11 @@ class EscapeTracker {
   // Global: the same on every rank. A restarted run takes the checkpoint's back.
   const EscapeRecord &record() const { return record_; }
   // What a checkpoint keeps of the record, under the tracker's names: the total removed and
-  // the first few (empty arrays when none), the same on every rank.
-  void save_state(H5State &state) const;
-  // The record back from the checkpoint at `path`; one written before escaped water existed
-  // has none to continue: nothing removed.
-  PetscErrorCode restore_state(const H5State &state, const std::string &path);
+  // the first few (empty arrays when none), the same on every rank. Not collective.
+  PetscErrorCode save_state(const CheckpointContext &ctx, H5State &state) override;
+  // Not collective. The record back from the checkpoint ctx.path; one written before escaped
+  // water existed has none to continue: nothing removed.
+  PetscErrorCode restore_state(const CheckpointContext &ctx, const H5State &state) override;
 
  private:
   EscapePolicy policy_ = EscapePolicy::kStop;

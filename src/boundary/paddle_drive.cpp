@@ -88,12 +88,13 @@ PetscErrorCode PaddleDrive::observe(MPI_Comm comm, const Particles &p, const Flu
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode PaddleDrive::open_csv(const std::string &dir, const H5State *continued) {
+PetscErrorCode PaddleDrive::open_series(const CheckpointContext &ctx) {
   PetscFunctionBeginUser;
   if (!absorber_) PetscFunctionReturn(0);
-  const std::int64_t continue_at = continued ? state_value_or(*continued, "paddle_bytes", std::int64_t{-1}) : -1;
+  const std::int64_t continue_at =
+      ctx.continued ? state_value_or(*ctx.continued, "paddle_bytes", std::int64_t{-1}) : -1;
   const CsvNumber fixed6 = CsvNumber::fixed(6), g6 = CsvNumber::general(6), g9 = CsvNumber::general(9);
-  PetscCall(csv_.open((std::filesystem::path(dir) / "paddle.csv").string(),
+  PetscCall(csv_.open((std::filesystem::path(ctx.output_dir) / "paddle.csv").string(),
                       {{"time", fixed6}, {"X", g9}, {"X_target", g9}, {"eta_measured", g6}, {"eta_target", g6}},
                       continue_at));
   PetscFunctionReturn(0);
@@ -106,7 +107,8 @@ PetscErrorCode PaddleDrive::record(double t) {
   PetscFunctionReturn(0);
 }
 
-void PaddleDrive::save_state(int rank, double t, H5State &state, std::vector<std::string> *series_keys) {
+PetscErrorCode PaddleDrive::save_state(const CheckpointContext &ctx, H5State &state) {
+  const double t = ctx.t;
   PaddleAbsorberState a;
   if (absorber_) a = absorber_->state();
   const bool absorbs = absorber_ != nullptr;
@@ -117,14 +119,16 @@ void PaddleDrive::save_state(int rank, double t, H5State &state, std::vector<std
   state.reals["paddle_correction_velocity"] = a.velocity;
   state.reals["paddle_eta_measured"] = absorbs ? eta_measured_ : 0.0;
   state.reals["paddle_eta_target"] = absorbs ? eta_target_ : 0.0;
-  state.ints["paddle_bytes"] = rank == 0 ? csv_.bytes() : -1;
-  series_keys->push_back("paddle_bytes");
+  state.ints["paddle_bytes"] = ctx.rank == 0 ? csv_.bytes() : -1;
+  if (ctx.series_keys) ctx.series_keys->push_back("paddle_bytes");
+  return 0;
 }
 
-PetscErrorCode PaddleDrive::restore_state(MPI_Comm comm, const H5State &state, const std::string &path, double t) {
+PetscErrorCode PaddleDrive::restore_state(const CheckpointContext &ctx, const H5State &state) {
   PetscFunctionBeginUser;
+  const double t = ctx.t;
   double position = 0.0;
-  PetscCall(state_value(state, "wavemaker_position", path, &position));
+  PetscCall(state_value(state, "wavemaker_position", ctx.path, &position));
   if (absorber_) {
     absorber_->restore(
         {state_value_or(state, "paddle_error_filtered", 0.0), state_value_or(state, "paddle_error_mean", 0.0),
@@ -133,7 +137,7 @@ PetscErrorCode PaddleDrive::restore_state(MPI_Comm comm, const H5State &state, c
     eta_target_ = state_value_or(state, "paddle_eta_target", 0.0);
   }
   if (wavemaker_ && wavemaker_->position(t) != position)
-    PetscCall(PetscPrintf(comm,
+    PetscCall(PetscPrintf(ctx.comm,
                           "  WARNING: the paddle position at t = %.9g s is %.17g m, the checkpoint has %.17g m: "
                           "the wave options differ from the run that wrote it\n",
                           t, wavemaker_->position(t), position));

@@ -13,6 +13,7 @@
 
 #include "boundary/wall_putback.hpp"
 #include "cases/flume_case.hpp"
+#include "core/checkpointed_module.hpp"
 #include "core/csv_table.hpp"
 #include "core/named_state.hpp"
 #include "core/particles.hpp"
@@ -21,7 +22,7 @@
 
 namespace mpsflume {
 
-class PaddleDrive {
+class PaddleDrive : public CheckpointedModule {
  public:
   // Collective (prints on rank 0). `wavemaker` null: a fixed paddle. With -paddle_absorption
   // linear, an absorber too (and a motionless target path if there is no wavemaker, since a
@@ -49,23 +50,24 @@ class PaddleDrive {
   // that ended at t, into the absorber.
   PetscErrorCode observe(MPI_Comm comm, const Particles &p, const FlumeLayout &layout, double d0, double t, double dt);
 
-  // paddle.csv, with an absorber, open on rank 0 only: continued at the size `continued`
-  // records (a run continuing in place), else afresh.
-  PetscErrorCode open_csv(const std::string &dir, const H5State *continued);
+  // paddle.csv in ctx.output_dir, with an absorber, open on rank 0 only: continued at the
+  // size ctx.continued records (a run continuing in place), else afresh.
+  PetscErrorCode open_series(const CheckpointContext &ctx) override;
   // A row at t (every -probe_interval) where the table is open.
   PetscErrorCode record(double t);
   void flush() { csv_.flush(); }
 
-  // What a checkpoint at t keeps, under the paddle's names (every run writes them all, zeros
-  // without an absorber): the absorber's whole state, the last observation, the wavemaker's
-  // position at t (stored to check a restart against, not to restore: X(t) is a pure function
-  // of t) and paddle.csv's size (rank 0's; -1 elsewhere) under a key it adds to *series_keys.
-  void save_state(int rank, double t, H5State &state, std::vector<std::string> *series_keys);
-  // Collective (prints on rank 0). Takes the absorber's state back from the checkpoint at
-  // `path` (a checkpoint from before paddle absorption: no correction), and warns when the
-  // wavemaker's position at t differs from the one stored: other wave options than the run
-  // that wrote it.
-  PetscErrorCode restore_state(MPI_Comm comm, const H5State &state, const std::string &path, double t);
+  // Not collective. What a checkpoint at ctx.t keeps, under the paddle's names (every run
+  // writes them all, zeros without an absorber): the absorber's whole state, the last
+  // observation, the wavemaker's position at t (stored to check a restart against, not to
+  // restore: X(t) is a pure function of t) and paddle.csv's size (rank 0's; -1 elsewhere)
+  // under a key it adds to *ctx.series_keys.
+  PetscErrorCode save_state(const CheckpointContext &ctx, H5State &state) override;
+  // Collective (prints on rank 0). Takes the absorber's state back from the checkpoint
+  // ctx.path (a checkpoint from before paddle absorption: no correction), and warns when the
+  // wavemaker's position at ctx.t differs from the one stored: other wave options than the
+  // run that wrote it.
+  PetscErrorCode restore_state(const CheckpointContext &ctx, const H5State &state) override;
 
  private:
   std::unique_ptr<PistonWavemaker> wavemaker_;

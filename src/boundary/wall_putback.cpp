@@ -42,15 +42,15 @@ PetscErrorCode WallPutback::total(MPI_Comm comm, std::int64_t *total) const {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode WallPutback::save_state(MPI_Comm comm, H5State &state) const {
-  return total(comm, &state.ints["wall_reflections"]);
+PetscErrorCode WallPutback::save_state(const CheckpointContext &ctx, H5State &state) {
+  return total(ctx.comm, &state.ints["wall_reflections"]);
 }
 
-PetscErrorCode WallPutback::restore_state(const H5State &state, const std::string &path, int rank) {
+PetscErrorCode WallPutback::restore_state(const CheckpointContext &ctx, const H5State &state) {
   PetscFunctionBeginUser;
   std::int64_t total = 0;
-  PetscCall(state_value(state, "wall_reflections", path, &total));
-  count_ = rank == 0 ? total : 0;
+  PetscCall(state_value(state, "wall_reflections", ctx.path, &total));
+  count_ = ctx.rank == 0 ? total : 0;
   PetscFunctionReturn(0);
 }
 

@@ -15,6 +15,7 @@
 #include <petscsys.h>
 
 #include "cases/flume_case.hpp"
+#include "core/checkpointed_module.hpp"
 #include "core/named_state.hpp"
 #include "core/particles.hpp"
 
@@ -38,7 +39,7 @@ std::int64_t put_fluid_back_on_walls(Particles &p, const FlumeLayout &layout, co
 // The run's side of -wall_reflection: whether the flume's walls put fluid back, and how many
 // put-backs this rank's particles had, summed over the steps, for summary.json and the
 // checkpoint.
-class WallPutback {
+class WallPutback : public CheckpointedModule {
  public:
   // -wall_reflection, inside the options block -help lists it in.
   PetscErrorCode read_options(PetscOptionItems *PetscOptionsObject);
@@ -51,10 +52,10 @@ class WallPutback {
   // Collective: the put-backs of all ranks.
   PetscErrorCode total(MPI_Comm comm, std::int64_t *total) const;
   // Collective. What a checkpoint keeps of the count: the total, under wall_reflections.
-  PetscErrorCode save_state(MPI_Comm comm, H5State &state) const;
-  // A restarted run continues the total of the checkpoint at `path`, a global sum: rank 0
-  // counts it, once.
-  PetscErrorCode restore_state(const H5State &state, const std::string &path, int rank);
+  PetscErrorCode save_state(const CheckpointContext &ctx, H5State &state) override;
+  // Not collective. A restarted run continues the total of the checkpoint ctx.path, a global
+  // sum: rank 0 (ctx.rank) counts it, once.
+  PetscErrorCode restore_state(const CheckpointContext &ctx, const H5State &state) override;
 
  private:
   PetscBool on_ = PETSC_TRUE;

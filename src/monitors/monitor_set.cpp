@@ -28,14 +28,13 @@ PetscErrorCode MonitorSet::check_options(MPI_Comm comm) {
   PetscFunctionReturn(0);
 }
 
-PetscErrorCode MonitorSet::setup(const MonitorContext &ctx, const H5State &state, const std::string &restart) {
+PetscErrorCode MonitorSet::setup(const MonitorContext &ctx) {
   PetscFunctionBeginUser;
   MonitorList active;
   for (auto &m : monitors_) {
     for (const std::string &name : m->file_names()) file_names_.push_back(name);
     bool is_active = false;
     PetscCall(m->setup(ctx, &is_active));
-    if (is_active && !restart.empty()) PetscCall(m->restore_state(state, restart));
     if (is_active) active.push_back(std::move(m));
   }
   monitors_ = std::move(active);
@@ -58,13 +57,13 @@ void MonitorSet::removed(const std::vector<EscapedParticle> &particles, double t
   for (const auto &m : monitors_) m->removed(particles, t);
 }
 
-PetscErrorCode MonitorSet::open_series(const std::string &dir, const H5State *continued) {
+PetscErrorCode MonitorSet::open_series(const CheckpointContext &ctx) {
   PetscFunctionBeginUser;
   for (const auto &m : monitors_)
     for (MonitorSeries &series : m->series())
-      PetscCall(series.table->open(
-          std::filesystem::path(dir) / series.file, series.columns,
-          continued ? state_value_or(*continued, series.state_key.c_str(), std::int64_t{-1}) : std::int64_t{-1}));
+      PetscCall(series.table->open(std::filesystem::path(ctx.output_dir) / series.file, series.columns,
+                                   ctx.continued ? state_value_or(*ctx.continued, series.state_key.c_str(), std::int64_t{-1})
+                                                 : std::int64_t{-1}));
   PetscFunctionReturn(0);
 }
 
@@ -73,14 +72,21 @@ void MonitorSet::flush() {
     for (const MonitorSeries &series : m->series()) series.table->flush();
 }
 
-void MonitorSet::save_state(int rank, H5State &state, std::vector<std::string> *series_keys) {
+PetscErrorCode MonitorSet::save_state(const CheckpointContext &ctx, H5State &state) {
   for (const auto &m : monitors_) {
     m->save_state(state);
     for (MonitorSeries &series : m->series()) {
-      state.ints[series.state_key] = rank == 0 ? series.table->bytes() : -1;
-      series_keys->push_back(series.state_key);
+      state.ints[series.state_key] = ctx.rank == 0 ? series.table->bytes() : -1;
+      if (ctx.series_keys) ctx.series_keys->push_back(series.state_key);
     }
   }
+  return 0;
+}
+
+PetscErrorCode MonitorSet::restore_state(const CheckpointContext &ctx, const H5State &state) {
+  PetscFunctionBeginUser;
+  for (const auto &m : monitors_) PetscCall(m->restore_state(state, ctx.path));
+  PetscFunctionReturn(0);
 }
 
 void MonitorSet::summarize(RunSummary &s, double t) const {

@@ -112,13 +112,15 @@ TEST(EscapeTracker, the_record_round_trips_through_the_named_state) {
   Particles p = six_particles();
   ASSERT_EQ(t.remove(PETSC_COMM_SELF, p, kBox, 3, 0.25), 0);
   H5State state;
-  t.save_state(state);
+  CheckpointContext ctx;
+  ctx.path = "ck.h5";
+  ASSERT_EQ(t.save_state(ctx, state), 0);
   EXPECT_EQ(state.ints.at("escaped_removed"), 2);
   EXPECT_EQ(state.int_arrays.at("escaped_first_id"), (std::vector<std::int64_t>{1, 3}));
   EXPECT_EQ(state.real_arrays.at("escaped_first_x"), (std::vector<double>{1.2, 0.3}));
 
   EscapeTracker restored;
-  ASSERT_EQ(restored.restore_state(state, "ck.h5"), 0);
+  ASSERT_EQ(restored.restore_state(ctx, state), 0);
   EXPECT_EQ(restored.record().removed, 2);
   ASSERT_EQ(restored.record().first.size(), 2u);
   EXPECT_EQ(restored.record().first[1].id, 3);
@@ -126,7 +128,8 @@ TEST(EscapeTracker, the_record_round_trips_through_the_named_state) {
   EXPECT_EQ(restored.record().first[1].time, 0.25);
 
   EscapeTracker from_old;
-  ASSERT_EQ(from_old.restore_state(H5State{}, "old.h5"), 0);
+  ctx.path = "old.h5";
+  ASSERT_EQ(from_old.restore_state(ctx, H5State{}), 0);
   EXPECT_EQ(from_old.record().removed, 0);
   EXPECT_TRUE(from_old.record().first.empty());
 }

@@ -62,7 +62,7 @@ TEST_F(MonitorSetOptions, without_a_monitor_to_keep_nothing_is_ever_due) {
   ASSERT_EQ(read_set(set), 0);
   ASSERT_EQ(set.check_options(PETSC_COMM_SELF), 0);
   TankRun run;
-  ASSERT_EQ(set.setup(run.context(), H5State{}, ""), 0);
+  ASSERT_EQ(set.setup(run.context()), 0);
   double next = 0.0;
   EXPECT_FALSE(set.due(0.0, &next));
   EXPECT_FALSE(set.due(1.0, &next));
@@ -72,7 +72,9 @@ TEST_F(MonitorSetOptions, without_a_monitor_to_keep_nothing_is_ever_due) {
   EXPECT_NE(std::find(files.begin(), files.end(), "gauges.csv"), files.end());
   H5State state;
   std::vector<std::string> keys;
-  set.save_state(0, state, &keys);
+  CheckpointContext ctx;
+  ctx.series_keys = &keys;
+  ASSERT_EQ(set.save_state(ctx, state), 0);
   EXPECT_TRUE(keys.empty());
 }
 
@@ -83,7 +85,7 @@ TEST_F(MonitorSetOptions, a_gauge_is_kept_and_samples_every_probe_interval) {
   ASSERT_EQ(read_set(set), 0);
   ASSERT_EQ(set.check_options(PETSC_COMM_SELF), 0);
   TankRun run;
-  ASSERT_EQ(set.setup(run.context(), H5State{}, ""), 0);
+  ASSERT_EQ(set.setup(run.context()), 0);
   double next = 0.0;
   EXPECT_TRUE(set.due(0.0, &next));
   EXPECT_NEAR(next, 0.02, 1e-12);
@@ -98,7 +100,10 @@ TEST_F(MonitorSetOptions, a_gauge_is_kept_and_samples_every_probe_interval) {
   // 0's size counts.
   H5State state;
   std::vector<std::string> keys;
-  set.save_state(1, state, &keys);
+  CheckpointContext ctx;
+  ctx.rank = 1;
+  ctx.series_keys = &keys;
+  ASSERT_EQ(set.save_state(ctx, state), 0);
   ASSERT_EQ(keys.size(), 1u);
   EXPECT_EQ(keys[0], "gauges_bytes");
   EXPECT_EQ(state.ints.at("gauges_bytes"), -1);

@@ -151,13 +151,17 @@ TEST(WallPutback, counts_put_backs_over_steps_and_continues_a_restored_total_onc
   ASSERT_EQ(w.total(PETSC_COMM_SELF, &total), 0);
   EXPECT_EQ(total, 3);
   H5State saved;
-  ASSERT_EQ(w.save_state(PETSC_COMM_SELF, saved), 0);
+  CheckpointContext root, other;
+  root.comm = other.comm = PETSC_COMM_SELF;
+  root.path = other.path = "ck.h5";
+  other.rank = 1;
+  ASSERT_EQ(w.save_state(root, saved), 0);
   EXPECT_EQ(saved.ints.at("wall_reflections"), 3);
 
   WallPutback restored_root, restored_other;
   saved.ints["wall_reflections"] = 11;
-  ASSERT_EQ(restored_root.restore_state(saved, "ck.h5", 0), 0);
-  ASSERT_EQ(restored_other.restore_state(saved, "ck.h5", 1), 0);
+  ASSERT_EQ(restored_root.restore_state(root, saved), 0);
+  ASSERT_EQ(restored_other.restore_state(other, saved), 0);
   ASSERT_EQ(restored_root.total(PETSC_COMM_SELF, &total), 0);
   EXPECT_EQ(total, 11);
   ASSERT_EQ(restored_other.total(PETSC_COMM_SELF, &total), 0);
@@ -172,7 +176,9 @@ TEST(WallPutback, counts_put_backs_over_steps_and_continues_a_restored_total_onc
 TEST(WallPutback, a_checkpoint_without_the_count_is_an_error) {
   WallPutback w;
   ASSERT_EQ(PetscPushErrorHandler(PetscReturnErrorHandler, nullptr), 0);
-  const PetscErrorCode restored = w.restore_state(H5State{}, "ck.h5", 0);
+  CheckpointContext ctx;
+  ctx.path = "ck.h5";
+  const PetscErrorCode restored = w.restore_state(ctx, H5State{});
   ASSERT_EQ(PetscPopErrorHandler(), 0);
   EXPECT_EQ(restored, PETSC_ERR_FILE_UNEXPECTED);
 }
