@@ -54,45 +54,68 @@ std::string case_name_from_args(int argc, char **argv) {
 }
 
 // The text -help prints, caught while the options are read again. PETSc prints help only
-// through this one hook, so the text is gathered where the hook can reach it.
-std::string *help_text_sink = nullptr;
+// through one hook, the global function pointer PetscHelpPrintf, whose arguments (a
+// communicator and the format) carry no context of ours: the catcher installs the hook for
+// its own lifetime only, and the hook finds the live catcher through the one pointer kept here.
+class HelpTextCatcher {
+ public:
+  HelpTextCatcher() : saved_(PetscHelpPrintf) {
+    live() = this;
+    PetscHelpPrintf = append;
+  }
+  ~HelpTextCatcher() {
+    PetscHelpPrintf = saved_;
+    live() = nullptr;
+  }
+  HelpTextCatcher(const HelpTextCatcher &) = delete;
+  HelpTextCatcher &operator=(const HelpTextCatcher &) = delete;
+  const std::string &text() const { return text_; }
 
-PetscErrorCode catch_help_text(MPI_Comm, const char format[], ...) {
-  if (!help_text_sink) return 0;
-  va_list args;
-  va_start(args, format);
-  char buf[4096];
-  std::vsnprintf(buf, sizeof buf, format, args);
-  va_end(args);
-  *help_text_sink += buf;
-  return 0;
-}
+ private:
+  static HelpTextCatcher *&live() {
+    static HelpTextCatcher *catcher = nullptr;
+    return catcher;
+  }
+  static PetscErrorCode append(MPI_Comm, const char format[], ...) {
+    if (!live()) return 0;
+    va_list args;
+    va_start(args, format);
+    char buf[4096];
+    std::vsnprintf(buf, sizeof buf, format, args);
+    va_end(args);
+    live()->text_ += buf;
+    return 0;
+  }
+
+  PetscErrorCode (*saved_)(MPI_Comm, const char[], ...);
+  std::string text_;
+};
 
 // Collective. Every key this executable reads with these options: read them again as under
 // -help, with its text caught, and take the names it lists.
 PetscErrorCode known_keys(MPI_Comm comm, const std::string &case_name, std::set<std::string> &keys) {
   PetscFunctionBeginUser;
   std::string text;
-  help_text_sink = &text;
-  auto *saved = PetscHelpPrintf;
-  PetscHelpPrintf = catch_help_text;
-  PetscCall(PetscOptionsSetValue(nullptr, "-help", nullptr));
-  // PETSc notes each section as printed when it is first read, with or without -help; a
-  // fresh record lets this second reading print them.
-  PetscCall(PetscOptionsHelpPrintedDestroy(&PetscOptionsHelpPrintedSingleton));
   {
+    const HelpTextCatcher catcher;
+    PetscCall(PetscOptionsSetValue(nullptr, "-help", nullptr));
+    // PETSc notes each section as printed when it is first read, with or without -help; a
+    // fresh record lets this second reading print them.
+    PetscCall(PetscOptionsHelpPrintedDestroy(&PetscOptionsHelpPrintedSingleton));
     // The lists of solver types bypass the hook and go to stdout: hide them meanwhile.
     std::fflush(stdout);
     const int out = dup(STDOUT_FILENO), null = open("/dev/null", O_WRONLY);
     if (out >= 0 && null >= 0) dup2(null, STDOUT_FILENO);
-    mpsflume::Simulation probe;
-    const PetscErrorCode ierr = probe.read_options(comm, case_name);
+    PetscErrorCode ierr = 0;
+    {
+      mpsflume::Simulation probe;
+      ierr = probe.read_options(comm, case_name);
+    }
     std::fflush(stdout);
     if (out >= 0 && null >= 0) dup2(out, STDOUT_FILENO);
     if (out >= 0) close(out);
     if (null >= 0) close(null);
-    PetscHelpPrintf = saved;
-    help_text_sink = nullptr;
+    text = catcher.text();
     PetscCall(PetscOptionsClearValue(nullptr, "-help"));
     PetscCall(ierr);
   }
