@@ -7,14 +7,9 @@
 #include "boundary/dummy_pressure.hpp"
 #include "cases/perturb_positions.hpp"
 #include "cases/run_case.hpp"
-#include "core/collective_status.hpp"
-#include "core/schedule.hpp"
 #include "core/stop_signal.hpp"
 #include "core/time_step.hpp"
-#include "io/output_dir.hpp"
 #include "io/run_resources.hpp"
-#include "io/snapshot.hpp"
-#include "io/xdmf_writer.hpp"
 #include "mps/corrector.hpp"
 #include "mps/explicit_stage.hpp"
 #include "mps/permeable_drag.hpp"
@@ -86,7 +81,8 @@ PetscErrorCode Simulation::initialize() {
     perturb_fluid_positions(p_, opt_.mps.perturb_positions, static_cast<std::uint64_t>(opt_.mps.perturb_seed));
   // After the case is built: a geometry the options make impossible is an error before
   // anything is created on disk.
-  PetscCall(prepare_output_dir());
+  PetscCall(output_.prepare(comm_, opt_.out, restart_in_place_, restart_state_, monitors_.file_names(), modules_,
+                            module_context(restart_state_.time)));
   PetscCall(decomp_.setup(comm_, opt_.decomposition, geometry_.box, NeighborLists::search_radius(opt_.mps)));
   if (opt_.checkpoint.restart.empty())
     PetscCall(decomp_.partition(p_));
@@ -120,7 +116,7 @@ PetscErrorCode Simulation::run() {
     PetscCall(step());
     const StepReport report{
         run_.step, run_.t, run_.dt, run_.last_ppe_iterations, run_.max_speed, escapes_.count_this_step()};
-    PetscCall(step_log_.append(comm_, p_, opt_.mps, report, run_.wall_start));
+    PetscCall(output_.step_log().append(comm_, p_, opt_.mps, report, run_.wall_start));
     PetscCall(record_probes());
     PetscCall(print_progress(comm_, report, opt_.time.end_time, opt_.out.log_interval, run_.wall_start));
     if (opt_.out.output_interval > 0 && run_.t >= run_.next_output - 1e-12 * t_end) {
@@ -362,29 +358,13 @@ PetscErrorCode Simulation::check_state(const std::string &restored_from) {
 
 FailureContext Simulation::failure_context() {
   return {comm_, &p_, c_.n0_density, run_.t, run_.dt, run_.step, opt_.out.output_dir, options_text_, [this] {
-            step_log_.flush();
-            monitors_.flush();
+            output_.step_log().flush();
+            modules_.flush_series();
           }};
 }
 
-PetscErrorCode Simulation::prepare_output_dir() {
-  PetscFunctionBeginUser;
-  PetscCall(prepare_output_directory(comm_, opt_.out.output_dir, opt_.out.overwrite, restart_in_place_,
-                                     restart_state_.step, monitors_.file_names()));
-  PetscCall(open_csv_series(restart_in_place_));
-  xdmf_ = std::make_unique<XdmfWriter>(opt_.out.output_dir, "particles.xmf");
-  PetscFunctionReturn(0);
-}
-
 PetscErrorCode Simulation::write_output() {
-  PetscFunctionBeginUser;
-  if (opt_.out.output_interval <= 0) PetscFunctionReturn(0);
-  PetscCall(timed(ev_.output, [this] {
-    return write_snapshot(comm_, opt_.out.output_dir, p_, run_.t, run_.step, run_.dt, options_text_, *xdmf_);
-  }));
-  ++run_.outputs;
-  run_.next_output = advance_schedule(run_.next_output, opt_.out.output_interval, run_.t + 1e-12 * opt_.time.end_time);
-  PetscFunctionReturn(0);
+  return output_.write_snapshot(comm_, p_, options_text_, opt_.time.end_time, ev_.output, run_);
 }
 
 PetscErrorCode Simulation::account_energy(EnergyPhase phase) {
@@ -412,9 +392,8 @@ PetscErrorCode Simulation::write_summary() {
   summarize_balance(s, opt_.decomposition.balance_threshold, decomp_.stats());
 
   if (rank_ == 0) {
-    step_log_.flush();
-    paddle_.flush();
-    monitors_.flush();
+    output_.step_log().flush();
+    modules_.flush_series();
   }
   PetscCall(write_run_summary_collective(comm_, opt_.out.output_dir, s));
   PetscFunctionReturn(0);

@@ -16,7 +16,7 @@
 #include "core/particles.hpp"
 #include "io/checkpoint.hpp"
 #include "io/failure_stop.hpp"
-#include "io/step_log.hpp"
+#include "io/run_output.hpp"
 #include "monitors/monitor_set.hpp"
 #include "mps/cell_order.hpp"
 #include "mps/energy_budget.hpp"
@@ -35,8 +35,6 @@
 
 namespace mpsflume {
 
-class XdmfWriter;
-
 class Simulation {
  public:
   Simulation();
@@ -54,9 +52,6 @@ class Simulation {
 
   // Whether run() stopped early on SIGTERM/SIGUSR1 after writing a checkpoint.
   bool stopped_on_signal() const { return stopped_on_signal_; }
-
-  const Particles &particles() const { return p_; }
-  const MpsConstants &constants() const { return c_; }
 
  private:
   PetscErrorCode step();
@@ -91,16 +86,12 @@ class Simulation {
   PetscErrorCode setup_monitors();
   PetscErrorCode record_probes();
 
-  PetscErrorCode prepare_output_dir();
-  // The CSV series open on rank 0 only (the other ranks' tables take rows as no-ops), afresh or,
-  // continuing a run in place, at the sizes its checkpoint recorded.
-  PetscErrorCode open_csv_series(bool continue_series);
   // Checkpoint and restart (simulation_checkpoint.cpp). What modules_ need of the run at t.
   CheckpointContext module_context(double t) const;
   PetscErrorCode restore_from_checkpoint(Particles &&restored, bool same_layout);
   PetscErrorCode checkpoint_if_due(bool *stop);
   PetscErrorCode write_checkpoint_now();
-  PetscErrorCode write_output();
+  PetscErrorCode write_output();  // the snapshot at run_.t (output_.write_snapshot)
   // Collective: gathers the RunSummary over the ranks; rank 0 writes summary.json from it.
   PetscErrorCode write_summary();
 
@@ -137,8 +128,7 @@ class Simulation {
   NeighborLists neighbors_;
   PpeSolver ppe_;
   PpeSolveStats solve_stats_;
-  std::unique_ptr<XdmfWriter> xdmf_;
-  StepLog step_log_;
+  RunOutput output_;  // -output_dir: step_log.csv, the snapshots and particles.xmf
 
   // Scratch arrays reused every step (no allocation in the loop once sized).
   std::vector<double> grad_x_, grad_y_;

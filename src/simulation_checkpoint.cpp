@@ -1,42 +1,13 @@
-// The Simulation's side of checkpoint and restart: handing its state to io/checkpoint and
-// taking it back, and the CSV series it continues. docs/restart.md gives the whole picture.
+// The Simulation's side of checkpoint and restart: handing its state and its modules' to
+// io/checkpoint and taking them back. docs/restart.md gives the whole picture.
 
-#include "core/collective_status.hpp"
 #include "core/stop_signal.hpp"
-#include "io/xdmf_writer.hpp"
 #include "simulation.hpp"
 
 namespace mpsflume {
 
 CheckpointContext Simulation::module_context(double t) const {
-  CheckpointContext ctx;
-  ctx.comm = comm_;
-  ctx.rank = rank_;
-  ctx.t = t;
-  ctx.output_dir = opt_.out.output_dir;
-  ctx.path = opt_.checkpoint.restart;
-  return ctx;
-}
-
-PetscErrorCode Simulation::open_csv_series(bool continue_series) {
-  PetscFunctionBeginUser;
-  const auto open_on_root = [&]() -> PetscErrorCode {
-    PetscFunctionBeginUser;
-    const RunState &r = restart_state_;
-    // The size each series had at the checkpoint when this run continues one, else -1: afresh.
-    PetscCall(step_log_.open(opt_.out.output_dir, continue_series ? r.step_log_bytes : -1));
-    CheckpointContext ctx = module_context(r.time);
-    ctx.continued = continue_series ? &r.modules : nullptr;
-    PetscCall(modules_.open_series(ctx));
-    PetscFunctionReturn(0);
-  };
-  const PetscErrorCode opened = rank_ == 0 ? open_on_root() : 0;
-  int failed = -1;
-  PetscCall(first_failed_rank(comm_, opened, &failed));
-  PetscCheck(failed < 0, comm_, PETSC_ERR_FILE_OPEN,
-             "The CSV series (step_log.csv, ...) in -output_dir %s cannot be %s (the reason is above); no step was run",
-             opt_.out.output_dir.c_str(), continue_series ? "continued" : "started");
-  PetscFunctionReturn(0);
+  return {comm_, rank_, t, opt_.out.output_dir, opt_.checkpoint.restart};
 }
 
 PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool same_layout) {
@@ -50,7 +21,7 @@ PetscErrorCode Simulation::restore_from_checkpoint(Particles &&restored, bool sa
   PetscCall(check_state(opt_.checkpoint.restart));
   PetscCall(restore_decomposition(r, same_layout, p_, decomp_));
   last_checkpoint_ = opt_.checkpoint.restart;
-  PetscCall(restore_xdmf_index(comm_, r, opt_.out.output_dir, *xdmf_));
+  PetscCall(restore_xdmf_index(comm_, r, opt_.out.output_dir, output_.xdmf()));
   restarted_ = true;
   PetscCall(PetscPrintf(comm_, "  restarted from %s: step %" PetscInt_FMT ", t = %.9g s, written on %lld rank(s)%s\n",
                         opt_.checkpoint.restart.c_str(), run_.step, run_.t, static_cast<long long>(r.ranks),
@@ -63,7 +34,8 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   PetscCall(PetscLogEventBegin(ev_.output, 0, 0, 0, 0));
   ckpt_schedule_.written(run_.t);  // first, so that the checkpoint holds the next time, not this one
   RunState s;
-  save_run_state(run_, ckpt_schedule_.next_time(), decomp_, *xdmf_, rank_ == 0 ? step_log_.bytes() : -1, s);
+  save_run_state(run_, ckpt_schedule_.next_time(), decomp_, output_.xdmf(), rank_ == 0 ? output_.step_log().bytes() : -1,
+                 s);
   std::vector<std::string> series_keys;
   CheckpointContext ctx = module_context(run_.t);
   ctx.series_keys = &series_keys;

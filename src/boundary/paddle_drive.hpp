@@ -55,7 +55,7 @@ class PaddleDrive : public CheckpointedModule {
   PetscErrorCode open_series(const CheckpointContext &ctx) override;
   // A row at t (every -probe_interval) where the table is open.
   PetscErrorCode record(double t);
-  void flush() { csv_.flush(); }
+  void flush_series() override { csv_.flush(); }
 
   // Not collective. What a checkpoint at ctx.t keeps, under the paddle's names (every run
   // writes them all, zeros without an absorber): the absorber's whole state, the last

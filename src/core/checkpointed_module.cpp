@@ -20,4 +20,8 @@ PetscErrorCode CheckpointedModules::open_series(const CheckpointContext &ctx) co
   PetscFunctionReturn(0);
 }
 
+void CheckpointedModules::flush_series() const {
+  for (CheckpointedModule *m : modules_) m->flush_series();
+}
+
 }  // namespace mpsflume

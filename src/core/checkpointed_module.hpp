@@ -41,16 +41,20 @@ class CheckpointedModule {
   virtual PetscErrorCode restore_state(const CheckpointContext &ctx, const H5State &state) = 0;
   // Rank 0 only: opens the module's CSV series in ctx.output_dir (none by default).
   virtual PetscErrorCode open_series(const CheckpointContext & /*ctx*/) { return 0; }
+  // The rows of its series so far to disk (where open).
+  virtual void flush_series() {}
 };
 
 // The run's modules with state, walked in the order given.
 class CheckpointedModules {
  public:
   explicit CheckpointedModules(std::vector<CheckpointedModule *> modules) : modules_(std::move(modules)) {}
-  // Collective. Every module's save_state, then restore_state, open_series (rank 0 only).
+  // Collective. Every module's save_state, then restore_state, open_series (rank 0 only),
+  // flush_series, in the list's order.
   PetscErrorCode save_state(const CheckpointContext &ctx, H5State &state) const;
   PetscErrorCode restore_state(const CheckpointContext &ctx, const H5State &state) const;
   PetscErrorCode open_series(const CheckpointContext &ctx) const;
+  void flush_series() const;
 
  private:
   std::vector<CheckpointedModule *> modules_;

@@ -67,7 +67,7 @@ PetscErrorCode MonitorSet::open_series(const CheckpointContext &ctx) {
   PetscFunctionReturn(0);
 }
 
-void MonitorSet::flush() {
+void MonitorSet::flush_series() {
   for (const auto &m : monitors_)
     for (const MonitorSeries &series : m->series()) series.table->flush();
 }

@@ -37,7 +37,7 @@ class MonitorSet : public CheckpointedModule {
   // Rank 0 only: opens every series in ctx.output_dir, continued at the size ctx.continued
   // records (a run continuing in place), else afresh.
   PetscErrorCode open_series(const CheckpointContext &ctx) override;
-  void flush();
+  void flush_series() override;
   // Not collective. The kept monitors' state into `state`, with the size of each series
   // (rank 0's, ctx.rank; -1 elsewhere) under its key, which goes into *ctx.series_keys.
   PetscErrorCode save_state(const CheckpointContext &ctx, H5State &state) override;
