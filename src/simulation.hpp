@@ -82,7 +82,8 @@ class Simulation {
   PetscErrorCode move_wavemaker();            // paddle_.move over the step
   PetscErrorCode observe_paddle_elevation();  // paddle_.observe after it
   // Collective. The monitors (monitors/monitor.hpp) once the case is built: those with
-  // nothing to record in this run are dropped; a restarted run's take their state back.
+  // nothing to record in this run are dropped (a restarted run's others take their state back
+  // with the other modules_, in initialize()).
   PetscErrorCode setup_monitors();
   PetscErrorCode record_probes();
 

@@ -34,8 +34,8 @@ PetscErrorCode Simulation::write_checkpoint_now() {
   PetscCall(PetscLogEventBegin(ev_.output, 0, 0, 0, 0));
   ckpt_schedule_.written(run_.t);  // first, so that the checkpoint holds the next time, not this one
   RunState s;
-  save_run_state(run_, ckpt_schedule_.next_time(), decomp_, output_.xdmf(), rank_ == 0 ? output_.step_log().bytes() : -1,
-                 s);
+  const std::int64_t step_log_bytes = rank_ == 0 ? output_.step_log().bytes() : -1;  // agreed below
+  save_run_state(run_, ckpt_schedule_.next_time(), decomp_, output_.xdmf(), step_log_bytes, s);
   std::vector<std::string> series_keys;
   CheckpointContext ctx = module_context(run_.t);
   ctx.series_keys = &series_keys;

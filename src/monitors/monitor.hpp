@@ -7,8 +7,8 @@
 //   check_options (collective: the keys' ranges)
 //   setup         (collective, once the case is built: checks the options against it, says
 //                  whether it has anything to record in this run)
-//   restore_state (a restarted run, before any file is opened)
-//   series        (the CSV tables it writes; the Simulation opens, sizes and flushes them)
+//   restore_state (a restarted run, before any file is opened: MonitorSet::restore_state)
+//   series        (the CSV tables it writes; MonitorSet opens, sizes and flushes them)
 //   sample        (collective, every -probe_interval of simulated time)
 //   removed       (the fluid particles taken out in a step, -escaped_particles remove)
 //   save_state    (what a checkpoint stores of it)
@@ -73,7 +73,7 @@ class Monitor {
   // Collective. Checks what read_options read (errors on `comm`), after the block has ended.
   virtual PetscErrorCode check_options(MPI_Comm /*comm*/) { return 0; }
   // Collective. Checks the options against the case and prepares the measurement; *active
-  // false: nothing to record in this run (the Simulation then drops the monitor).
+  // false: nothing to record in this run (MonitorSet then drops the monitor).
   virtual PetscErrorCode setup(const MonitorContext &ctx, bool *active) = 0;
   // Every file the monitor may write in any run: -output_overwrite removes them all, so that
   // an earlier run's series never mixes with this one's.

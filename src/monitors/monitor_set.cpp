@@ -60,10 +60,11 @@ void MonitorSet::removed(const std::vector<EscapedParticle> &particles, double t
 PetscErrorCode MonitorSet::open_series(const CheckpointContext &ctx) {
   PetscFunctionBeginUser;
   for (const auto &m : monitors_)
-    for (MonitorSeries &series : m->series())
-      PetscCall(series.table->open(std::filesystem::path(ctx.output_dir) / series.file, series.columns,
-                                   ctx.continued ? state_value_or(*ctx.continued, series.state_key.c_str(), std::int64_t{-1})
-                                                 : std::int64_t{-1}));
+    for (MonitorSeries &series : m->series()) {
+      const std::int64_t continue_at =
+          ctx.continued ? state_value_or(*ctx.continued, series.state_key.c_str(), std::int64_t{-1}) : -1;
+      PetscCall(series.table->open(std::filesystem::path(ctx.output_dir) / series.file, series.columns, continue_at));
+    }
   PetscFunctionReturn(0);
 }
 
