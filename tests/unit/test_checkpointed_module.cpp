@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "caught_error.hpp"
 #include "core/checkpointed_module.hpp"
 
 using namespace mpsflume;
@@ -39,22 +40,6 @@ class ValueModule : public CheckpointedModule {
 
  private:
   std::string key_, bytes_key_;
-};
-
-// The message of the error raised, kept instead of printed (later calls on the way out carry none).
-class CaughtError {
- public:
-  CaughtError() { PetscPushErrorHandler(keep, &message_); }
-  ~CaughtError() { PetscPopErrorHandler(); }
-  const std::string &message() const { return message_; }
-
- private:
-  static PetscErrorCode keep(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p,
-                             const char *mess, void *ctx) {
-    if (p == PETSC_ERROR_INITIAL) *static_cast<std::string *>(ctx) = mess ? mess : "";
-    return n;
-  }
-  std::string message_;
 };
 
 }  // namespace
@@ -109,7 +94,7 @@ TEST(CheckpointedModules, a_missing_entry_is_an_error_naming_the_checkpoint_and_
   PetscErrorCode ierr = 0;
   std::string message;
   {
-    CaughtError caught;
+    const test::CaughtError caught;
     ierr = CheckpointedModules({&paddle, &runup}).restore_state(restore, state);
     message = caught.message();
   }

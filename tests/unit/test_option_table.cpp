@@ -8,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "caught_error.hpp"
 #include "core/option_table.hpp"
 
 namespace {
@@ -32,22 +33,7 @@ const OptionKey kNeither{"-offset", "Offset of the origin", "m", kNoBound, kNoBo
 const OptionKey kGivenUpper{"-dt_min", "Smallest time step", "s", exclusive(0), inclusive_of("dt_max")};
 const OptionKey kGivenLower{"-top", "Height of the top", "m", exclusive_of("bottom"), kNoBound};
 
-// The message of the error raised, kept instead of printed: the raised errors are the point.
-// Each PetscCall it passes on the way out calls the handler again, with no message.
-class CaughtError {
- public:
-  CaughtError() { PetscPushErrorHandler(keep, &message_); }
-  ~CaughtError() { PetscPopErrorHandler(); }
-  const std::string &message() const { return message_; }
-
- private:
-  static PetscErrorCode keep(MPI_Comm, int, const char *, const char *, PetscErrorCode n, PetscErrorType p,
-                             const char *mess, void *ctx) {
-    if (p == PETSC_ERROR_INITIAL) *static_cast<std::string *>(ctx) = mess ? mess : "";
-    return n;
-  }
-  std::string message_;
-};
+using mpsflume::test::CaughtError;  // the raised errors are the point
 
 bool passes(const OptionKey &key, double value, const BoundValues &given = {}) {
   CaughtError caught;
