@@ -381,7 +381,8 @@ PetscErrorCode Simulation::write_summary() {
   PetscCall(putback_.total(comm_, &reflections));
 
   std::optional<RunSummary::Restart> restarted_from;
-  if (restarted_) restarted_from = RunSummary::Restart{opt_.checkpoint.restart, restart_state_.step, restart_state_.time};
+  if (restarted_)
+    restarted_from = RunSummary::Restart{opt_.checkpoint.restart, restart_state_.step, restart_state_.time};
   summarize_run(s, opt_.case_name, opt_.case_options.type, size_, opt_.mps.d0, stopped_on_signal_,
                 stop_signal_received(), last_checkpoint_, restarted_from);
   summarize_escapes(s, escapes_.policy_name(), escapes_.record().removed, escapes_.record().first);

@@ -5,7 +5,6 @@
 
 #include "core/mps_weight.hpp"
 
-
 namespace mpsflume {
 
 namespace {

@@ -75,8 +75,7 @@ void save_run_state(const RunProgress &progress, double next_checkpoint, const D
 // Collective. The decomposition back from a checkpoint: read on its writer's number of ranks
 // (`same_layout`), the saved block map; otherwise `p` partitioned afresh. Its statistics
 // (repartitions, rebalancing history) continue either way.
-PetscErrorCode restore_decomposition(const RunState &state, bool same_layout, Particles &p,
-                                     Decomposition &decomp);
+PetscErrorCode restore_decomposition(const RunState &state, bool same_layout, Particles &p, Decomposition &decomp);
 
 // Collective. Attributes must be written with the same value on every rank: rank 0's clock
 // (wall_elapsed) and its sizes of the CSV series (step_log_bytes and the modules'

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <tuple>
 #include <utility>
 #include <vector>
-#include <cstdio>
 
 #include "boundary/surface_gauges.hpp"
 #include "cases/flume_case.hpp"
@@ -217,8 +217,9 @@ TEST(FlumeCase, bed_along_the_slope_lays_its_wall_row_half_a_spacing_below_the_l
       seam_max = std::max(seam_max, r);
     }
   }
-  std::printf("bed along the slope: closest pair %.3f d0; fluid at the seam from %.4f to %.4f n0, past it %.6f to %.6f\n",
-              closest / d0, seam_min, seam_max, past_min, past_max);
+  std::printf(
+      "bed along the slope: closest pair %.3f d0; fluid at the seam from %.4f to %.4f n0, past it %.6f to %.6f\n",
+      closest / d0, seam_min, seam_max, past_min, past_max);
   // Past the seam the rows are a rotated lattice: n0 to round-off.
   EXPECT_NEAR(past_min, 1.0, 1e-9);
   EXPECT_NEAR(past_max, 1.0, 1e-9);

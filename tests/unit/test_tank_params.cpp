@@ -29,8 +29,8 @@ PetscErrorCode read_with_deep_water(bool dam_break, bool check) {
 }
 
 TEST(TankParams, OnlyTheChosenCasesKeysAreHeldToTheTank) {
-  EXPECT_NE(read_with_deep_water(false, true), 0);  // the tank at rest: its depth counts
-  EXPECT_EQ(read_with_deep_water(true, true), 0);   // dam_break: its column does, not the depth
+  EXPECT_NE(read_with_deep_water(false, true), 0);   // the tank at rest: its depth counts
+  EXPECT_EQ(read_with_deep_water(true, true), 0);    // dam_break: its column does, not the depth
   EXPECT_EQ(read_with_deep_water(false, false), 0);  // the drop: no tank at all
 }
 

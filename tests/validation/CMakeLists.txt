@@ -35,6 +35,13 @@ add_test(NAME user_guide_key_tables_are_current
                  --check ${PROJECT_SOURCE_DIR}/docs/user-guide.md)
 set_tests_properties(user_guide_key_tables_are_current PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT 120
                      LABELS validation)
+# src/ and tests/ C++ as .clang-format writes it (`cmake --build build --target format`
+# applies it), so style drift is caught where it is made rather than in a later bulk commit.
+if(CLANG_FORMAT_EXE)
+  add_test(NAME sources_follow_clang_format COMMAND ${CLANG_FORMAT_EXE} --dry-run --Werror ${MPSFLUME_FORMATTED}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(sources_follow_clang_format PROPERTIES TIMEOUT 120 LABELS validation)
+endif()
 # Every case file runs a shortened form (twice its d0, its first 0.2 s) to the end of it;
 # the full runs are jobs/bench/run_all_cases.py's.
 mpsflume_validation(every_case_file_runs_its_shortened_form shipped_cases_check.py 1 900)
