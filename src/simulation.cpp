@@ -358,8 +358,7 @@ PetscErrorCode Simulation::check_state(const std::string &restored_from) {
 
 FailureContext Simulation::failure_context() {
   return {comm_, &p_, c_.n0_density, run_.t, run_.dt, run_.step, opt_.out.output_dir, options_text_, [this] {
-            output_.step_log().flush();
-            modules_.flush_series();
+            output_.flush_series(modules_);
           }};
 }
 
@@ -392,10 +391,7 @@ PetscErrorCode Simulation::write_summary() {
   s.energy_budget = energy_.entries();
   summarize_balance(s, opt_.decomposition.balance_threshold, decomp_.stats());
 
-  if (rank_ == 0) {
-    output_.step_log().flush();
-    modules_.flush_series();
-  }
+  if (rank_ == 0) output_.flush_series(modules_);
   PetscCall(write_run_summary_collective(comm_, opt_.out.output_dir, s));
   PetscFunctionReturn(0);
 }

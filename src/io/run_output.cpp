@@ -46,4 +46,9 @@ PetscErrorCode RunOutput::write_snapshot(MPI_Comm comm, const Particles &p, cons
   PetscFunctionReturn(0);
 }
 
+void RunOutput::flush_series(const CheckpointedModules &modules) {
+  step_log_.flush();
+  modules.flush_series();
+}
+
 }  // namespace mpsflume

@@ -36,6 +36,10 @@ class RunOutput {
   PetscErrorCode write_snapshot(MPI_Comm comm, const Particles &p, const std::string &options_text, double end_time,
                                 PetscLogEvent event, RunProgress &progress);
 
+  // step_log.csv and every module's series to disk as they stand (rank 0 holds them; elsewhere
+  // a no-op): before summary.json is written, and before a failing run stops.
+  void flush_series(const CheckpointedModules &modules);
+
   StepLog &step_log() { return step_log_; }
   XdmfWriter &xdmf() { return *xdmf_; }
 
