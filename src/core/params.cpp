@@ -1,6 +1,7 @@
 #include "core/params.hpp"
 
 #include <cmath>
+#include <iterator>
 
 #include "core/check_range.hpp"
 #include "core/option_table.hpp"
@@ -8,41 +9,75 @@
 namespace mpsflume {
 
 namespace {
-// -mps_scheme enhanced: the choices that made the tank at rest quiet step by step and keep
-// the validation cases running (docs/theory.md, "Scheme presets"). They go into PETSc's
-// options database under the user's own keys, so any one of them can still be overridden
-// and -options_view shows what a run used.
-PetscErrorCode insert_scheme_preset(MPI_Comm comm) {
+// Puts each {key, value} into PETSc's options database unless the user gave the key, so any
+// one of a preset's choices can still be overridden and -options_view shows what a run used.
+PetscErrorCode insert_unless_given(const char *const (*pairs)[2], std::size_t count) {
   PetscFunctionBeginUser;
-  const char *schemes[] = {"paper", "enhanced"};
-  PetscInt scheme = 0;
-  PetscOptionsBegin(comm, nullptr, "MPS scheme preset", nullptr);
-  PetscCall(PetscOptionsEList("-mps_scheme",
-                              "Preset of the scheme keys below, under any of them given by the user: paper (the seed "
-                              "paper's scheme with the collision model) or enhanced (dynamic stabilisation and the "
-                              "higher-order Laplacian of Khayyer & Gotoh, the mixed source of Tanaka & Masunaga with "
-                              "ppe_relaxation 0.1)",
-                              nullptr, schemes, 2, schemes[0], &scheme, nullptr));
-  PetscOptionsEnd();
-  if (scheme == 0) PetscFunctionReturn(0);
-  static const char *const kEnhanced[][2] = {
-      {"-stabilization", "ds"},
-      {"-laplacian", "hl"},
-  };
-  for (const auto &kv : kEnhanced) {
+  for (std::size_t k = 0; k < count; ++k) {
     PetscBool set = PETSC_FALSE;
-    PetscCall(PetscOptionsHasName(nullptr, nullptr, kv[0], &set));
-    if (!set) PetscCall(PetscOptionsSetValue(nullptr, kv[0], kv[1]));
+    PetscCall(PetscOptionsHasName(nullptr, nullptr, pairs[k][0], &set));
+    if (!set) PetscCall(PetscOptionsSetValue(nullptr, pairs[k][0], pairs[k][1]));
   }
-  // The mixed source with a weak density term (gamma 0.1): the tank's step-to-step swing
-  // halves again on top of ds and hl (docs/theory.md, "Scheme presets"). The gamma belongs
-  // to the preset's source: a user who picks the source keeps the default gamma with it.
+  PetscFunctionReturn(0);
+}
+
+// A preset's source and the weight of its density term go together: a user who picks the
+// source keeps the default weight with it.
+PetscErrorCode insert_source_unless_given(const char *source, const char *relaxation) {
+  PetscFunctionBeginUser;
   PetscBool source_set = PETSC_FALSE, relaxation_set = PETSC_FALSE;
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ppe_source", &source_set));
   PetscCall(PetscOptionsHasName(nullptr, nullptr, "-ppe_relaxation", &relaxation_set));
-  if (!source_set) {
-    PetscCall(PetscOptionsSetValue(nullptr, "-ppe_source", "mixed"));
-    if (!relaxation_set) PetscCall(PetscOptionsSetValue(nullptr, "-ppe_relaxation", "0.1"));
+  if (source_set) PetscFunctionReturn(0);
+  PetscCall(PetscOptionsSetValue(nullptr, "-ppe_source", source));
+  if (!relaxation_set) PetscCall(PetscOptionsSetValue(nullptr, "-ppe_relaxation", relaxation));
+  PetscFunctionReturn(0);
+}
+
+// -mps_scheme enhanced and shifted (docs/theory.md, "Scheme presets"). enhanced: the choices
+// that made the tank at rest quiet step by step and kept the validation cases running.
+// shifted: a velocity projection that reads the velocity's divergence only (the mixed source
+// with a vestigial density term), the corrected gradient, and Fickian shifting in place of the
+// density term's job of keeping the particles spread, the measured set that kept the standing
+// wave over ten periods (docs/validation.md, "A divergence source with shifting").
+PetscErrorCode insert_scheme_preset(MPI_Comm comm) {
+  PetscFunctionBeginUser;
+  const char *schemes[] = {"paper", "enhanced", "shifted"};
+  PetscInt scheme = 0;
+  PetscOptionsBegin(comm, nullptr, "MPS scheme preset", nullptr);
+  PetscCall(PetscOptionsEList(
+      "-mps_scheme",
+      "Preset of the scheme keys below, under any of them given by the user: paper (the seed "
+      "paper's scheme with the collision model), enhanced (dynamic stabilisation and the "
+      "higher-order Laplacian of Khayyer & Gotoh, the mixed source of Tanaka & Masunaga with "
+      "ppe_relaxation 0.1) or shifted (the mixed source with ppe_relaxation 0.001, the gc "
+      "gradient, Fickian shifting, collisions at 0.8 d0, dummy pressure, no clipping; docs/theory.md)",
+      nullptr, schemes, 3, schemes[0], &scheme, nullptr));
+  PetscOptionsEnd();
+  if (scheme == 1) {
+    static const char *const kEnhanced[][2] = {
+        {"-stabilization", "ds"},
+        {"-laplacian", "hl"},
+    };
+    PetscCall(insert_unless_given(kEnhanced, std::size(kEnhanced)));
+    // The mixed source with a weak density term (gamma 0.1): the tank's step-to-step swing
+    // halves again on top of ds and hl (docs/theory.md, "Scheme presets").
+    PetscCall(insert_source_unless_given("mixed", "0.1"));
+  } else if (scheme == 2) {
+    static const char *const kShifted[][2] = {
+        {"-pressure_gradient", "gc"},
+        {"-particle_shifting", "fickian"},
+        {"-particle_shifting_coefficient", "0.2"},
+        {"-particle_shifting_max", "0.2"},
+        {"-pressure_clip_negative", "false"},
+        {"-free_surface", "auxiliary"},
+        {"-dummy_pressure", "wall"},
+        // The collision model kept, reaching further: on the surface both particles of a pair sit at
+        // p = 0, so nothing but the collisions stops two of them closing in (docs/validation.md).
+        {"-collision_distance", "0.8"},
+    };
+    PetscCall(insert_unless_given(kShifted, std::size(kShifted)));
+    PetscCall(insert_source_unless_given("mixed", "0.001"));
   }
   PetscFunctionReturn(0);
 }

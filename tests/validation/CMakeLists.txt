@@ -134,6 +134,13 @@ mpsflume_scheme_preset(mps_scheme_source_given_by_the_user_keeps_its_weight "-pp
                        -ppe_source standard)
 mpsflume_scheme_preset(mps_scheme_key_given_by_the_user_wins "-stabilization collision" "-stabilization ds"
                        -stabilization collision)
+# -mps_scheme shifted puts every key of its set into the database (docs/theory.md, "Scheme
+# presets"); its source weight goes with its source, and a key the user gives wins.
+mpsflume_scheme_preset(mps_scheme_shifted_sets_its_keys
+                       "(?s)(?=.*-pressure_gradient gc)(?=.*-particle_shifting fickian)(?=.*-particle_shifting_coefficient 0.2)(?=.*-particle_shifting_max 0.2)(?=.*-pressure_clip_negative false)(?=.*-free_surface auxiliary)(?=.*-dummy_pressure wall)(?=.*-collision_distance 0.8)(?=.*-ppe_source mixed)(?=.*-ppe_relaxation 0.001)"
+                       "-stabilization ds" -mps_scheme shifted)
+mpsflume_scheme_preset(mps_scheme_shifted_key_given_by_the_user_wins "-pressure_gradient min" "-pressure_gradient gc"
+                       -mps_scheme shifted -pressure_gradient min)
 
 # The wave campaign: the four checks that run waves for several minutes each (the standing
 # wave at 5 mm over ten periods, the solitary runup, the cnoidal wave and the slope pair at

@@ -111,7 +111,7 @@ bad = [
     # Any number of layers, -options_file too: the first that fails, in command-line order.
     (["-options_file_yaml", preset, "-options_file", broken_layer, "-options_file_yaml", missing_layer],
      "(case file %s: check that it exists" % broken_layer, [first_blamed, "(case file %s:" % preset, missing_layer]),
-    (["-mps_scheme", "best"], "Unknown option best for -mps_scheme. Available options: paper enhanced"),
+    (["-mps_scheme", "best"], "Unknown option best for -mps_scheme. Available options: paper enhanced shifted"),
     (["-case", "flume", "-tank_height", "1", "-breaker_pocket_probes", "-1"],
      "-breaker_pocket_probes = -1. is out of range: allowed 0 <= breaker_pocket_probes <= 100"),
     (["-escaped_particles", "keep"], "Unknown option keep for -escaped_particles. Available options: stop remove"),
