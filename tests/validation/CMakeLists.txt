@@ -5,7 +5,8 @@
 function(mpsflume_validation name script nprocs timeout)
   add_test(NAME ${name}
            COMMAND ${MPSFLUME_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} --exe ${MPSFLUME_EXE}
-                   --mpiexec ${MPIEXEC_EXECUTABLE} --np ${nprocs} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+                   --mpiexec ${MPIEXEC_EXECUTABLE} --np ${nprocs} --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${name}
+                   ${ARGN})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "${MPSFLUME_TEST_ENV}" TIMEOUT ${timeout}
                        PROCESSORS ${nprocs} LABELS validation)
 endfunction()
@@ -27,6 +28,13 @@ mpsflume_validation(absorbing_paddle_lets_a_returning_wave_out paddle_absorption
 mpsflume_validation(solitary_wave_runup_approaches_synolakis_law solitary_runup_check.py 1 1500)
 mpsflume_validation(bed_along_the_slope_carries_the_water_from_the_start bed_along_slope_check.py 1 300)
 mpsflume_validation(standing_wave_keeps_its_period_and_a_guarded_amplitude standing_wave_check.py 2 1800)
+# -mps_scheme shifted keeps a standing wave (docs/validation.md, "A divergence source with
+# shifting"): at 1 cm over three periods, from the lattice and two starts nudged by 1e-9 m, it
+# kept 0.944-0.983 a period (period 0.978-0.989 of linear). 0.92 leaves 0.024 below the lowest
+# member and fails the paper scheme (0.74-0.91 at 1 cm) and the enhanced preset (0.56-0.59);
+# the period's 4 % is a sanity band at this spacing (2a/d0 = 4), not the issue's 1 %.
+mpsflume_validation(shifted_preset_keeps_a_standing_wave standing_wave_check.py 1 600 --d0 0.01 --periods 3
+                    --kept-per-period-min 0.92 --period-tolerance 0.04 "--opts=-mps_scheme shifted")
 # docs/user-guide.md's case-file and output tables against input/ and what short runs write.
 mpsflume_validation(user_guide_lists_every_case_file_and_every_output_field user_guide_check.py 1 300)
 # Its key tables are what `mpsflume -help` gives (jobs/post/keys_table.py --update regenerates them).

@@ -13,8 +13,11 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 sys.path.insert(0, os.path.join(ROOT, "jobs", "post"))
 
 
-def parse_args(description):
+def parse_args(description, extra=None):
+    """The common options; `extra(ap)` adds a check's own."""
     ap = argparse.ArgumentParser(description=description)
+    if extra:
+        extra(ap)
     ap.add_argument("--exe", required=True, help="path of the mpsflume executable")
     ap.add_argument("--mpiexec", default="mpiexec")
     ap.add_argument("--np", type=int, default=1)

@@ -35,6 +35,12 @@ Criteria at d0 = 5 mm (the check's spacing):
 The step cap is 0.1 s/m x d0 (the case file's 0.5 ms at 5 mm: under 1 ms the paper scheme
 blew up at t = 4.5 s). --d0 runs the study's other spacings, which print their values against
 no band.
+
+With --kept-per-period-min the check judges a scheme that is to keep the wave instead (the
+CTest `shifted_preset_keeps_a_standing_wave`: -mps_scheme shifted at 1 cm over three periods,
+at least 0.92 a period):
+the amplitude kept a period, exp(-gamma T), at least that, and the period within
+--period-tolerance of linear; the regression guard is not applied.
 """
 import json
 import math
@@ -53,11 +59,21 @@ PERIOD_TOLERANCE = 0.01
 # docs/validation.md, "Standing wave"): the band holds them with at least half of its
 # half-width to spare, and fails the enhanced preset (0.007) and a wave that grows.
 KEPT_GUARD = (0.08, 0.40)
-PERIODS = 10
 
-args = run_case.parse_args(__doc__)
+
+def own_options(ap):
+    ap.add_argument("--periods", type=int, default=10, help="periods fitted (the guard's ten by default)")
+    ap.add_argument("--kept-per-period-min", type=float, default=None,
+                    help="require exp(-gamma T) >= this instead of the regression guard")
+    ap.add_argument("--period-tolerance", type=float, default=PERIOD_TOLERANCE)
+
+
+args = run_case.parse_args(__doc__, own_options)
+PERIODS = args.periods
 d0 = args.d0 or CHECK_D0
 options = ["-d0", d0, "-log_interval", "2000", "-dt_max", 0.1 * d0]
+if PERIODS != 10:  # the case file runs ten periods and a half (linear period 0.9154 s)
+    options += ["-end_time", "%.4f" % ((PERIODS + 0.5) * 0.9154)]
 # The case file's gauges sit 1 cm inside the walls, one window (2 d0) at 5 mm; a coarser
 # spacing moves the wall gauges to its own window's distance.
 if 2 * d0 > 0.01 + 1e-12:
@@ -114,8 +130,10 @@ print("amplitude per period / a: %s" % " ".join("%.3f" % (v / sw["amplitude"]) f
 print("kept after %d periods: envelope %.3f (%.4f a period); period %d's amplitude over period 1's %.3f; mean level "
       "at the walls %.2f to %.2f mm" % (PERIODS, kept, math.exp(-gamma * T_num), PERIODS, period_ratio,
                                        1e3 * np.nanmin(mean_level), 1e3 * np.nanmax(mean_level)))
-crit.bounded("period / linear theory", T_num / T_th, 1 - PERIOD_TOLERANCE, 1 + PERIOD_TOLERANCE)
-if abs(d0 - CHECK_D0) < 1e-12 and KEPT_GUARD != (None, None):
+crit.bounded("period / linear theory", T_num / T_th, 1 - args.period_tolerance, 1 + args.period_tolerance)
+if args.kept_per_period_min is not None:
+    crit.bounded("amplitude kept a period, exp(-gamma T)", math.exp(-gamma * T_num), args.kept_per_period_min, 1.01)
+elif abs(d0 - CHECK_D0) < 1e-12 and KEPT_GUARD != (None, None) and PERIODS == 10:
     crit.bounded("regression guard: envelope kept over %d periods (the scheme issue asks >= 0.95)" % PERIODS,
                  kept, *KEPT_GUARD)
 else:
