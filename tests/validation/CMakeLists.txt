@@ -29,8 +29,9 @@ mpsflume_validation(solitary_wave_runup_approaches_synolakis_law solitary_runup_
 mpsflume_validation(bed_along_the_slope_carries_the_water_from_the_start bed_along_slope_check.py 1 300)
 mpsflume_validation(standing_wave_keeps_its_period_and_a_guarded_amplitude standing_wave_check.py 2 1800)
 # -mps_scheme shifted keeps a standing wave (docs/validation.md, "A divergence source with
-# shifting"): at 1 cm over three periods, from the lattice and two starts nudged by 1e-9 m, it
-# kept 0.944-0.983 a period (period 0.978-0.989 of linear). 0.92 leaves 0.024 below the lowest
+# shifting"): at 1 cm over three periods, from the lattice, two starts nudged by 1e-9 m, 2 ranks,
+# -ksp_rtol 1e-10 and -ppe_preset petsc, it kept 0.944-0.983 a period (period 0.977-0.989 of
+# linear). 0.92 leaves 0.024 below the lowest
 # member and fails the paper scheme (0.74-0.91 at 1 cm) and the enhanced preset (0.56-0.59);
 # the period's 4 % is a sanity band at this spacing (2a/d0 = 4), not the issue's 1 %.
 mpsflume_validation(shifted_preset_keeps_a_standing_wave standing_wave_check.py 1 600 --d0 0.01 --periods 3
